@@ -3,7 +3,7 @@ use crate::component::Wrench;
 use serde::Deserialize;
 
 /// Which integrator a scenario selects.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum IntegratorKind {
     /// rapier3d-f64 (first order, symplectic); the default.
