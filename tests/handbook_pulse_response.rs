@@ -144,8 +144,7 @@ impl Response {
         let mut points: Vec<(f64, f64)> = Vec::new();
         let (mut extreme_t, mut extreme) = (self.time_s[start], column[start]);
         let mut rising: Option<bool> = None;
-        for i in start + 1..column.len() {
-            let (t, x) = (self.time_s[i], column[i]);
+        for (&t, &x) in self.time_s.iter().zip(column).skip(start + 1) {
             match rising {
                 None => {
                     if (x - extreme).abs() > min_swing {
