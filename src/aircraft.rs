@@ -31,7 +31,7 @@ use crate::component::{Component, ComponentInput, ConstantLoad, TabulatedLoad, W
 use crate::dynamics::MassProperties;
 use crate::geometry::{ReferenceFrame, StationPoint};
 use crate::input::{InputError, KeyError};
-use crate::inputs::ActuatorLimits;
+use crate::inputs::{ActuatorLimits, Channel};
 use crate::rotor::spec::RotorSpec;
 use crate::sas::{Sas, SasSpec};
 use crate::units::{Angle, AngularVelocity, Force, Mass, MomentOfInertia, Time, Torque};
@@ -39,7 +39,6 @@ use nalgebra::Vector3;
 use serde::Deserialize;
 use serde::de::value::MapAccessDeserializer;
 use serde::de::{self, Deserializer, MapAccess, Visitor};
-use std::f64::consts::FRAC_PI_2;
 use std::path::{Path, PathBuf};
 
 /// An aircraft file as written.
@@ -95,7 +94,7 @@ impl ControlRatesSpec {
             if let Some(rate) = rate {
                 if rate.si().is_nan() || rate.si() <= 0.0 {
                     return Err(KeyError::new(
-                        ControlLimits::NAMES[i],
+                        Channel::ALL[i].name(),
                         format!(
                             "a rate limit must be positive, got {:.3} deg/s",
                             rate.si().to_degrees()
@@ -123,23 +122,10 @@ pub struct ControlLimitsSpec {
     pub pedal: Option<[Angle; 2]>,
 }
 
-/// Validated travel limits, rad, in the order collective, longitudinal, lateral, pedal.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ControlLimits {
-    pub min_rad: [f64; 4],
-    pub max_rad: [f64; 4],
-}
-
-impl ControlLimits {
-    pub const NAMES: [&'static str; 4] = ["collective", "lon_cyclic", "lat_cyclic", "pedal"];
-}
-
 impl ControlLimitsSpec {
-    fn validate(&self) -> Result<ControlLimits, KeyError> {
-        let mut limits = ControlLimits {
-            min_rad: [-FRAC_PI_2; 4],
-            max_rad: [FRAC_PI_2; 4],
-        };
+    /// The travel of each channel (±90° where not given), no rate limits yet.
+    fn validate(&self) -> Result<ActuatorLimits, KeyError> {
+        let mut limits = ActuatorLimits::default();
         let given = [
             self.collective,
             self.lon_cyclic,
@@ -148,7 +134,7 @@ impl ControlLimitsSpec {
         ];
         for (i, range) in given.iter().enumerate() {
             if let Some([lo, hi]) = range {
-                let name = ControlLimits::NAMES[i];
+                let name = Channel::ALL[i].name();
                 if lo.si().partial_cmp(&hi.si()) != Some(std::cmp::Ordering::Less) {
                     return Err(KeyError::new(
                         name,
@@ -159,8 +145,8 @@ impl ControlLimitsSpec {
                         ),
                     ));
                 }
-                limits.min_rad[i] = lo.si();
-                limits.max_rad[i] = hi.si();
+                limits.channels[i].min_rad = lo.si();
+                limits.channels[i].max_rad = hi.si();
             }
         }
         Ok(limits)
@@ -375,8 +361,8 @@ impl ComponentSpec {
 pub struct Model {
     pub name: String,
     pub mass: MassProperties,
-    pub control_limits: ControlLimits,
-    /// Travel and rate limits of the actuators (travel as in `control_limits`).
+    /// Travel (`[control_limits]`) and rate limits (`[control_rates]`) of the controls, the
+    /// actuators' limits and the trim's bounds.
     pub actuator_limits: ActuatorLimits,
     /// The SAS as designed (channels engaged as the scenario says).
     pub sas: Sas,
@@ -487,7 +473,7 @@ fn component_states<'a>(all: &'a [f64], offset: &mut usize, count: usize) -> &'a
 impl AircraftSpec {
     /// Validates the spec into a [`Model`], which records where it came from.
     pub fn validate(self, source_path: PathBuf, source_text: String) -> Result<Model, KeyError> {
-        let limits = self
+        let mut actuator_limits = self
             .control_limits
             .validate()
             .map_err(|e| e.within("control_limits"))?;
@@ -524,7 +510,6 @@ impl AircraftSpec {
         }
         // Wake producers first (stable, so the file's order is kept otherwise).
         components.sort_by_key(|c| !c.produces_wake());
-        let mut actuator_limits = ActuatorLimits::from_travel(limits.min_rad, limits.max_rad);
         self.control_rates
             .apply(&mut actuator_limits)
             .map_err(|e| e.within("control_rates"))?;
@@ -535,7 +520,6 @@ impl AircraftSpec {
         Ok(Model {
             name: self.name,
             mass,
-            control_limits: limits,
             actuator_limits,
             sas,
             components,

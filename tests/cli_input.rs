@@ -171,3 +171,66 @@ fn missing_scenario_file() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("/nonexistent/s.toml"));
     drop(case);
 }
+
+// Issue #4's bad inputs, each through `helidyn run`: one line naming the file and the key.
+
+#[test]
+fn input_on_an_unknown_channel() {
+    let case = Case::new(
+        GOOD_AIRCRAFT,
+        &format!(
+            "{GOOD_SCENARIO}[[inputs]]\nchannel = \"cyclic\"\nshape = \"step\"\namplitude = \"1 deg\"\n"
+        ),
+    );
+    assert_input_error(&case, "scenario.toml", &["inputs[0].channel", "`cyclic`"]);
+}
+
+#[test]
+fn pulse_with_a_negative_width() {
+    let case = Case::new(
+        GOOD_AIRCRAFT,
+        &format!(
+            "{GOOD_SCENARIO}[[inputs]]\nchannel = \"lon_cyclic\"\nshape = \"pulse\"\namplitude = \"1 deg\"\nwidth = \"-1 s\"\n"
+        ),
+    );
+    assert_input_error(&case, "scenario.toml", &["inputs[0].width"]);
+}
+
+#[test]
+fn overlapping_control_limits() {
+    let case = Case::new(
+        &format!("{GOOD_AIRCRAFT}[control_limits]\nlat_cyclic = [\"8 deg\", \"-8 deg\"]\n"),
+        GOOD_SCENARIO,
+    );
+    assert_input_error(
+        &case,
+        "aircraft.toml",
+        &["control_limits.lat_cyclic", "overlap"],
+    );
+}
+
+#[test]
+fn sas_gain_on_an_unknown_state() {
+    let case = Case::new(
+        &format!(
+            "{GOOD_AIRCRAFT}[[sas.channels]]\nname = \"pitch\"\noutput = \"lon_cyclic\"\nfeedback = [{{ measure = \"thetta\", gain = 0.5 }}]\n"
+        ),
+        GOOD_SCENARIO,
+    );
+    assert_input_error(
+        &case,
+        "aircraft.toml",
+        &["sas.channels[0].feedback[0].measure", "`thetta`"],
+    );
+}
+
+#[test]
+fn event_condition_on_no_logged_quantity() {
+    let case = Case::new(
+        GOOD_AIRCRAFT,
+        &format!(
+            "{GOOD_SCENARIO}[[events]]\nwhen = \"phi_dg > 30\"\nactions = [{{ type = \"stop\" }}]\n"
+        ),
+    );
+    assert_input_error(&case, "scenario.toml", &["events[0].when", "`phi_dg`"]);
+}

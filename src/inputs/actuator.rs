@@ -38,7 +38,7 @@ pub struct ChannelLimits {
 }
 
 impl ChannelLimits {
-    /// ±90° of travel and no rate limit: the default of `aircraft::ControlLimits`.
+    /// ±90° of travel and no rate limit: the default where an aircraft file gives none.
     pub const UNLIMITED: ChannelLimits = ChannelLimits {
         min_rad: -FRAC_PI_2,
         max_rad: FRAC_PI_2,
@@ -66,16 +66,6 @@ impl Default for ActuatorLimits {
 }
 
 impl ActuatorLimits {
-    /// From travel limits alone (e.g. `aircraft::ControlLimits`), without rate limits.
-    pub fn from_travel(min_rad: [f64; 4], max_rad: [f64; 4]) -> Self {
-        let mut limits = Self::default();
-        for (i, c) in limits.channels.iter_mut().enumerate() {
-            c.min_rad = min_rad[i];
-            c.max_rad = max_rad[i];
-        }
-        limits
-    }
-
     pub fn channel(&self, channel: Channel) -> &ChannelLimits {
         &self.channels[channel.index()]
     }

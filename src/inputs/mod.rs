@@ -60,7 +60,7 @@ impl Channel {
         Channel::Pedal,
     ];
 
-    /// The name used in input files (the same names as `aircraft::ControlLimits::NAMES`).
+    /// The name used in input files (`[control_limits]`, `[control_rates]`, inputs, SAS outputs).
     pub fn name(self) -> &'static str {
         match self {
             Channel::Collective => "collective",

@@ -13,10 +13,11 @@
 mod report;
 pub use report::TrimReport;
 
-use crate::aircraft::{ControlLimits, Model};
+use crate::aircraft::Model;
 use crate::atmosphere::{AirState, TemperatureSpec, isa};
 use crate::component::{BladePitch, ComponentInput};
 use crate::dynamics::{RigidBodyState, derivative};
+use crate::inputs::ActuatorLimits;
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 use std::fmt;
 
@@ -248,13 +249,13 @@ fn residual(
     Ok(r)
 }
 
-fn bounds(limits: &ControlLimits, state_count: usize) -> (DVector<f64>, DVector<f64>) {
+fn bounds(limits: &ActuatorLimits, state_count: usize) -> (DVector<f64>, DVector<f64>) {
     let n = 6 + state_count;
     let mut lo = DVector::from_element(n, f64::NEG_INFINITY);
     let mut hi = DVector::from_element(n, f64::INFINITY);
-    for i in 0..4 {
-        lo[i] = limits.min_rad[i];
-        hi[i] = limits.max_rad[i];
+    for (i, channel) in limits.channels.iter().enumerate() {
+        lo[i] = channel.min_rad;
+        hi[i] = channel.max_rad;
     }
     for i in 4..6 {
         lo[i] = -ATTITUDE_LIMIT_RAD;
@@ -286,7 +287,7 @@ pub fn trim_from(
     let air = isa(condition.pressure_altitude_m, condition.temperature)
         .map_err(|e| TrimError::Atmosphere(e.to_string()))?;
     let n_states = model.state_count();
-    let (lo, hi) = bounds(&model.control_limits, n_states);
+    let (lo, hi) = bounds(&model.actuator_limits, n_states);
     let clamp = |x: DVector<f64>| x.zip_zip_map(&lo, &hi, |v, l, h| v.clamp(l, h));
     let mut x = DVector::zeros(6 + n_states);
     x.as_mut_slice()[..6].copy_from_slice(start.as_slice());
