@@ -76,6 +76,40 @@ enum Command {
         #[arg(long)]
         check_steps: bool,
     },
+    /// Fly every case of a sweep file in parallel, one summary CSV row per case; finished
+    /// cases in an existing output are skipped. `helidyn sweep merge` joins shard outputs.
+    Sweep(SweepArgs),
+}
+
+#[derive(Debug, clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct SweepArgs {
+    #[command(subcommand)]
+    command: Option<SweepCommand>,
+    /// Sweep file.
+    file: Option<PathBuf>,
+    /// Summary CSV (default: logs/sweeps/<sweep>.csv, or <sweep>.shard-<i>-of-<n>.csv).
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+    /// Run only cases i, i + n, i + 2n, … (0 ≤ i < n), for array jobs: `--shard 3/16`.
+    #[arg(long)]
+    shard: Option<String>,
+    /// Also write each case's MCAP log, into <output>-logs/.
+    #[arg(long)]
+    logs: bool,
+    /// Worker threads (default: one per core).
+    #[arg(long)]
+    threads: Option<usize>,
+}
+
+#[derive(Debug, Subcommand)]
+enum SweepCommand {
+    /// Join shard summaries into one CSV sorted by case.
+    Merge {
+        inputs: Vec<PathBuf>,
+        #[arg(short, long)]
+        output: PathBuf,
+    },
 }
 
 /// A flight condition on the command line; every value takes a unit (`160kt`, `4000ft`).
@@ -184,6 +218,7 @@ pub fn main() -> ExitCode {
             json,
             check_steps,
         }) => linearize(&aircraft, &condition, json, check_steps),
+        Some(Command::Sweep(args)) => sweep(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -341,5 +376,72 @@ fn draw(log: &Path, channels: &[String], output: &Path) -> Result<(), CliError> 
     let summary =
         crate::plot::plot_log(log, channels, output).map_err(|e| CliError::Other(e.to_string()))?;
     eprintln!("{summary}");
+    Ok(())
+}
+
+/// Reads `--shard i/n`.
+fn shard(text: &str) -> Result<(usize, usize), CliError> {
+    let bad = || {
+        CliError::Usage(format!(
+            "--shard {text}: expected i/n with 0 ≤ i < n, e.g. 3/16"
+        ))
+    };
+    let (i, n) = text.split_once('/').ok_or_else(bad)?;
+    let (i, n) = (i.trim().parse::<usize>(), n.trim().parse::<usize>());
+    match (i, n) {
+        (Ok(i), Ok(n)) if i < n => Ok((i, n)),
+        _ => Err(bad()),
+    }
+}
+
+fn sweep(args: SweepArgs) -> Result<(), CliError> {
+    use crate::sweep::{SweepOptions, SweepPlan, merge, run_sweep};
+    if let Some(SweepCommand::Merge { inputs, output }) = args.command {
+        let rows = merge(&inputs, &output).map_err(CliError::Other)?;
+        print_stdout(format_args!("{rows} cases -> {}\n", output.display()));
+        return Ok(());
+    }
+    let file = args
+        .file
+        .ok_or_else(|| CliError::Usage("sweep: give a sweep file (or `sweep merge`)".into()))?;
+    let shard = args.shard.as_deref().map(shard).transpose()?;
+    let plan = SweepPlan::load(&file)?;
+    let stem = file
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "sweep".into());
+    let output = args.output.unwrap_or_else(|| {
+        let name = match shard {
+            Some((i, n)) => format!("{stem}.shard-{i}-of-{n}.csv"),
+            None => format!("{stem}.csv"),
+        };
+        PathBuf::from("logs/sweeps").join(name)
+    });
+    let log_dir = args.logs.then(|| {
+        let mut name = output.file_stem().unwrap_or_default().to_os_string();
+        name.push("-logs");
+        output.with_file_name(name)
+    });
+    let options = SweepOptions {
+        output: output.clone(),
+        shard,
+        log_dir,
+        threads: args.threads,
+        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+    };
+    let started = Instant::now();
+    let summary = run_sweep(&plan, &options).map_err(CliError::Other)?;
+    let wall_s = started.elapsed().as_secs_f64();
+    print_stdout(format_args!(
+        "{} cases ({} in this shard): ran {} ({} failed), skipped {} already done, {:.1} s wall, {:.2} cases/s -> {}\n",
+        summary.cases,
+        summary.in_shard,
+        summary.ran,
+        summary.failed,
+        summary.skipped,
+        wall_s,
+        summary.ran as f64 / wall_s.max(1e-9),
+        output.display()
+    ));
     Ok(())
 }

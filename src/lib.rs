@@ -13,7 +13,8 @@
 //! 3. propagation: [`dynamics`] (6-DOF equations, rapier and RK4 integrators); analysis about
 //!    an equilibrium: [`trim`], then [`linearize`] (A, B, derivatives, roots, modes);
 //! 4. the executive [`sim`], which calls the stages in a fixed order each step;
-//! 5. output: [`record`] (run → log messages), [`log`] (MCAP writer and reader), [`plot`]
+//! 5. batches: [`sweep`] (many variants of a scenario in parallel, one CSV row each);
+//! 6. output: [`record`] (run → log messages), [`log`] (MCAP writer and reader), [`plot`]
 //!    (time-history figures from a log).
 //!
 //! The command-line front end is in [`cli`].
@@ -36,6 +37,7 @@ pub mod rotor;
 pub mod sas;
 pub mod scenario;
 pub mod sim;
+pub mod sweep;
 pub mod trim;
 pub mod turbulence;
 pub mod units;

@@ -279,6 +279,16 @@ pub fn record_run(
     path: &Path,
     progress: &mut dyn FnMut(f64),
 ) -> Result<RunStats, (RunStats, RunError)> {
+    record_run_observed(scenario, path, progress, &mut |_| {})
+}
+
+/// [`record_run`], also showing every logged record to `observer` (a sweep's summary).
+pub fn record_run_observed(
+    scenario: &Scenario,
+    path: &Path,
+    progress: &mut dyn FnMut(f64),
+    observer: &mut dyn FnMut(&StepRecord),
+) -> Result<RunStats, (RunStats, RunError)> {
     let no_steps = RunStats {
         steps: 0,
         simulated_s: 0.0,
@@ -292,7 +302,10 @@ pub fn record_run(
     );
     event(&mut log, channels.events, 0.0, Level::Info, start)
         .map_err(|e| (no_steps.clone(), sink_error(e)))?;
-    let mut sink = |r: &StepRecord| write_record(&mut log, &channels, r).map_err(sink_error);
+    let mut sink = |r: &StepRecord| {
+        observer(r);
+        write_record(&mut log, &channels, r).map_err(sink_error)
+    };
     let outcome = sim::run(scenario, &mut sink, progress);
     let closing = match &outcome {
         Ok(stats) => event(

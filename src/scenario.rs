@@ -370,17 +370,32 @@ impl Scenario {
     pub fn load(path: &Path) -> Result<Scenario, InputError> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| InputError::new(path, "", format!("cannot read file: {e}")))?;
+        Self::from_text(path, text, None)
+    }
+
+    /// Validates a scenario given as text, as if read from `path` (relative file names resolve
+    /// from its folder, errors name it). `aircraft_text`, when given, is used instead of the
+    /// aircraft file the scenario names (an edited copy, as a sweep case makes); errors in it
+    /// still name that file.
+    pub fn from_text(
+        path: &Path,
+        text: String,
+        aircraft_text: Option<String>,
+    ) -> Result<Scenario, InputError> {
         let spec: ScenarioSpec = parse_toml(path, &text)?;
         let n = spec.validate().map_err(|e| e.in_file(path))?;
         let aircraft_path = path.parent().unwrap_or(Path::new(".")).join(&spec.aircraft);
-        if !aircraft_path.is_file() {
-            return Err(InputError::new(
-                path,
-                "aircraft",
-                format!("no aircraft file at {}", aircraft_path.display()),
-            ));
-        }
-        let model = Model::load(&aircraft_path)?;
+        let model = match aircraft_text {
+            Some(aircraft_text) => Model::from_text(&aircraft_path, aircraft_text)?,
+            None if !aircraft_path.is_file() => {
+                return Err(InputError::new(
+                    path,
+                    "aircraft",
+                    format!("no aircraft file at {}", aircraft_path.display()),
+                ));
+            }
+            None => Model::load(&aircraft_path)?,
+        };
         let (initial_state, controls, initial_component_states) = match &spec.initial.trim {
             None => (n.initial_state, n.controls, Vec::new()),
             Some(t) => trimmed_start(&model, t, &n)

@@ -1,0 +1,283 @@
+//! Batch sweeps: the plan (grid order, inclusive ranges, seeded draws), the runner (the rows
+//! are the cases' own trims, failures recorded, shards and resume give the same table as one
+//! run), merge, and bad sweep files.
+
+use helidyn::scenario::Scenario;
+use helidyn::sweep::{SweepOptions, SweepPlan, columns, merge, run_sweep};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn scenario_path() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios/handbook-b1c-pulse.toml")
+        .display()
+        .to_string()
+}
+
+/// A sweep file in a fresh folder; `body` follows the `scenario` line.
+fn sweep_file(dir: &Path, body: &str) -> PathBuf {
+    let path = dir.join("sweep.toml");
+    let text = format!("scenario = {:?}\n{body}", scenario_path());
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// Two speeds × two weights (grid), 50 ms of flight each (the trim is what is compared).
+const GRID: &str = r#"
+[set]
+duration = "0.05 s"
+[[parameters]]
+key = "initial.trim.speed"
+name = "speed"
+values = ["100 kt", "140 kt"]
+[[parameters]]
+key = "aircraft.mass.mass"
+name = "weight"
+values = ["5000 lb", "5300 lb"]
+"#;
+
+fn options(output: PathBuf) -> SweepOptions {
+    SweepOptions {
+        output,
+        threads: Some(2),
+        ..Default::default()
+    }
+}
+
+fn rows(path: &Path) -> Vec<Vec<String>> {
+    let mut reader = csv::Reader::from_path(path).unwrap();
+    reader
+        .records()
+        .map(|r| r.unwrap().iter().map(String::from).collect())
+        .collect()
+}
+
+#[test]
+fn grid_cases_vary_the_first_axis_slowest_and_ranges_include_their_end() {
+    let dir = tempfile::tempdir().unwrap();
+    let plan = SweepPlan::load(&sweep_file(dir.path(), GRID)).unwrap();
+    let values: Vec<Vec<String>> = plan
+        .cases
+        .iter()
+        .map(|c| {
+            c.values
+                .iter()
+                .map(|v| v.as_str().unwrap().to_string())
+                .collect()
+        })
+        .collect();
+    assert_eq!(
+        values,
+        [
+            ["100 kt", "5000 lb"],
+            ["100 kt", "5300 lb"],
+            ["140 kt", "5000 lb"],
+            ["140 kt", "5300 lb"]
+        ]
+    );
+    // RTVIB's tip-loss sweep: 0 to 48 % in 2 % steps is 25 cases, ending at 0.48 exactly.
+    let plan = SweepPlan::load(&sweep_file(
+        dir.path(),
+        "[[parameters]]\nkey = \"duration\"\nrange = { from = 0.0, to = 0.48, step = 0.02 }\nunit = \"s\"\n",
+    ))
+    .unwrap();
+    assert_eq!(plan.cases.len(), 25);
+    assert_eq!(plan.cases[3].values[0].as_str(), Some("0.06 s"));
+    assert_eq!(plan.cases[24].values[0].as_str(), Some("0.48 s"));
+}
+
+#[test]
+fn random_draws_are_seeded_in_range_and_per_grid_point() {
+    let dir = tempfile::tempdir().unwrap();
+    let body = |seed: u64| {
+        format!(
+            "samples = 50\nseed = {seed}\n[[parameters]]\nkey = \"initial.trim.speed\"\nvalues = [\"100 kt\", \"120 kt\"]\n\
+             [[parameters]]\nkey = \"aircraft.mass.mass\"\nuniform = [5000.0, 5600.0]\n"
+        )
+    };
+    let draws = |seed| {
+        let plan = SweepPlan::load(&sweep_file(dir.path(), &body(seed))).unwrap();
+        assert_eq!(plan.cases.len(), 100, "50 draws at each of 2 grid points");
+        plan.cases
+            .iter()
+            .map(|c| c.values[1].as_float().unwrap())
+            .collect::<Vec<f64>>()
+    };
+    let a = draws(7);
+    assert_eq!(a, draws(7), "same seed, same draws");
+    assert_ne!(a, draws(8), "another seed, other draws");
+    assert!(a.iter().all(|x| (5000.0..5600.0).contains(x)));
+    // A uniform draw of 100: the mean within 4 standard errors (σ = 600/√12, n = 100).
+    let mean = a.iter().sum::<f64>() / a.len() as f64;
+    assert!(
+        (mean - 5300.0).abs() < 4.0 * 600.0 / 12f64.sqrt() / 10.0,
+        "mean {mean}"
+    );
+}
+
+#[test]
+fn each_row_holds_its_own_cases_trim_and_a_failure_does_not_stop_the_sweep() {
+    let dir = tempfile::tempdir().unwrap();
+    let body = GRID.replace("\"140 kt\"]", "\"140 kt\", \"500 kt\"]");
+    let plan = SweepPlan::load(&sweep_file(dir.path(), &body)).unwrap();
+    let out = dir.path().join("out.csv");
+    let summary = run_sweep(&plan, &options(out.clone())).unwrap();
+    assert_eq!((summary.cases, summary.ran, summary.failed), (6, 6, 2));
+    let table = rows(&out);
+    let header = columns(&plan);
+    let at = |name: &str| header.iter().position(|h| h == name).unwrap();
+    assert!(header.iter().any(|h| h == "vib_8p_res_g"));
+    for row in &table {
+        if row[at("speed")] == "500 kt" {
+            // 500 kt is far outside the envelope: the trim saturates and the row says so.
+            assert!(
+                row[1].starts_with("failed: ") && row[1].contains("saturated"),
+                "{row:?}"
+            );
+            continue;
+        }
+        assert_eq!(row[1], "ok");
+        // The reference: the same scenario loaded on its own with the case's speed and
+        // weight (the trim itself is validated against the handbook elsewhere).
+        let text = std::fs::read_to_string(scenario_path()).unwrap().replace(
+            "trim = { speed = \"207 ft/s\" }",
+            &format!("trim = {{ speed = \"{}\" }}", row[at("speed")]),
+        );
+        let aircraft_path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/aircraft/handbook-sample.toml");
+        let aircraft = std::fs::read_to_string(&aircraft_path).unwrap().replace(
+            "mass = \"5300 lb\"",
+            &format!("mass = \"{}\"", row[at("weight")]),
+        );
+        let alone = Scenario::from_text(Path::new(&scenario_path()), text, Some(aircraft)).unwrap();
+        let collective: f64 = row[at("trim_collective_deg")].parse().unwrap();
+        // The CSV carries 6 decimals.
+        assert!(
+            (collective - alone.controls.collective_rad.to_degrees()).abs() < 1e-6,
+            "{row:?}"
+        );
+        assert_eq!(row[at("controllable")], "true");
+    }
+    // A heavier aircraft needs more collective at the same speed.
+    let collective = |speed: &str, weight: &str| -> f64 {
+        table
+            .iter()
+            .find(|r| r[at("speed")] == speed && r[at("weight")] == weight)
+            .unwrap()[at("trim_collective_deg")]
+        .parse()
+        .unwrap()
+    };
+    assert!(collective("100 kt", "5300 lb") > collective("100 kt", "5000 lb"));
+}
+
+#[test]
+fn shards_and_resume_give_the_table_of_one_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let plan = SweepPlan::load(&sweep_file(dir.path(), GRID)).unwrap();
+    let whole = dir.path().join("whole.csv");
+    run_sweep(&plan, &options(whole.clone())).unwrap();
+    let again = dir.path().join("again.csv");
+    run_sweep(&plan, &options(again.clone())).unwrap();
+    let whole_text = std::fs::read_to_string(&whole).unwrap();
+    assert_eq!(
+        whole_text,
+        std::fs::read_to_string(&again).unwrap(),
+        "deterministic"
+    );
+
+    let mut shard_files = Vec::new();
+    for i in 0..3 {
+        let path = dir.path().join(format!("shard-{i}.csv"));
+        let summary = run_sweep(
+            &plan,
+            &SweepOptions {
+                shard: Some((i, 3)),
+                ..options(path.clone())
+            },
+        )
+        .unwrap();
+        // Cases i, i + 3, …: of 4 cases, shard 0 has 2 and the others 1.
+        assert_eq!(summary.in_shard, if i == 0 { 2 } else { 1 });
+        shard_files.push(path);
+    }
+    let merged = dir.path().join("merged.csv");
+    assert_eq!(merge(&shard_files, &merged).unwrap(), 4);
+    assert_eq!(whole_text, std::fs::read_to_string(&merged).unwrap());
+
+    // Resume: an output holding shard 0's rows runs only the other cases.
+    let resumed = dir.path().join("resumed.csv");
+    std::fs::copy(&shard_files[0], &resumed).unwrap();
+    let summary = run_sweep(&plan, &options(resumed.clone())).unwrap();
+    assert_eq!((summary.skipped, summary.ran), (2, 2));
+    assert_eq!(whole_text, std::fs::read_to_string(&resumed).unwrap());
+    // A row cut short by a killed run is run again, not kept.
+    let cut = dir.path().join("cut.csv");
+    let mut text = std::fs::read_to_string(&shard_files[0]).unwrap();
+    text.truncate(text.len() - 40);
+    std::fs::write(&cut, text).unwrap();
+    let summary = run_sweep(&plan, &options(cut.clone())).unwrap();
+    assert_eq!((summary.skipped, summary.ran), (1, 3));
+    assert_eq!(whole_text, std::fs::read_to_string(&cut).unwrap());
+}
+
+/// `helidyn sweep <file>`: exit code and stderr.
+fn cli(dir: &Path, args: &[&str]) -> (i32, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_helidyn"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn bad_sweep_files_name_the_file_and_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        (
+            "[[parameters]]\nkey = \"initial.trim.speed\"\nvalues = []\n",
+            vec!["parameters[0].values", "no values"],
+        ),
+        (
+            "[[parameters]]\nkey = \"initial.trim.sped\"\nvalues = [\"100 kt\"]\n",
+            vec!["parameters[0]", "sped"],
+        ),
+        (
+            "[[parameters]]\nkey = \"aircraft.mass.weight\"\nvalues = [1000]\n",
+            vec!["parameters[0]", "weight"],
+        ),
+        (
+            "[[parameters]]\nkey = \"initial.trim.speed\"\nvalues = [\"100 furlong\"]\n",
+            vec!["parameters[0]", "furlong"],
+        ),
+        (
+            "[[parameters]]\nkey = \"inputs[5].amplitude\"\nvalues = [\"1 deg\"]\n",
+            vec!["parameters[0].key", "inputs[5]", "1 entry"],
+        ),
+        (
+            "[[parameters]]\nkey = \"duration\"\nrange = { from = 1.0, to = 0.0, step = 0.1 }\n",
+            vec!["parameters[0].range"],
+        ),
+        (
+            "[[parameters]]\nkey = \"duration\"\nuniform = [1.0, 2.0]\n",
+            vec!["samples"],
+        ),
+        ("", vec!["parameters", "at least one"]),
+    ];
+    for (body, needles) in cases {
+        let path = sweep_file(dir.path(), body);
+        let (code, stderr) = cli(dir.path(), &["sweep", path.to_str().unwrap()]);
+        assert_eq!(code, 2, "{body}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        assert!(stderr.contains("sweep.toml"), "names the file: {stderr}");
+        for n in needles {
+            assert!(stderr.contains(n), "{body}: mentions {n:?}: {stderr}");
+        }
+    }
+    let (code, stderr) = cli(dir.path(), &["sweep", "x.toml", "--shard", "3/3"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("--shard"), "{stderr}");
+}
