@@ -75,7 +75,17 @@ enum Command {
         /// relative change of a derivative.
         #[arg(long)]
         check_steps: bool,
+        /// `on`: also close the aircraft's [sas] channels and report the augmented system.
+        #[arg(long, value_enum, default_value = "off")]
+        sas: OnOff,
     },
+}
+
+/// A switch on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum OnOff {
+    On,
+    Off,
 }
 
 /// A flight condition on the command line; every value takes a unit (`160kt`, `4000ft`).
@@ -183,7 +193,8 @@ pub fn main() -> ExitCode {
             condition,
             json,
             check_steps,
-        }) => linearize(&aircraft, &condition, json, check_steps),
+            sas,
+        }) => linearize(&aircraft, &condition, json, check_steps, sas == OnOff::On),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -295,8 +306,11 @@ fn linearize(
     args: &ConditionArgs,
     json: bool,
     check_steps: bool,
+    sas: bool,
 ) -> Result<(), CliError> {
-    use crate::linearize::{LinearizationReport, StepSizes, linearize, step_convergence};
+    use crate::linearize::{
+        LinearizationReport, SasReport, StepSizes, linearize, step_convergence,
+    };
     let model = Model::load(aircraft)?;
     let condition = args.condition()?;
     let failed = |e: &dyn std::fmt::Display| {
@@ -306,12 +320,22 @@ fn linearize(
             args.speed
         ))
     };
+    if sas && model.sas.channels().is_empty() {
+        return Err(CliError::Usage(format!(
+            "--sas on: {} has no [sas] channels",
+            aircraft.display()
+        )));
+    }
     let point =
         crate::trim::trim(&model, &condition, STANDARD_GRAVITY_M_S2).map_err(|e| failed(&e))?;
     let steps = StepSizes::default();
     let lin = linearize(&model, &point, STANDARD_GRAVITY_M_S2, &steps).map_err(|e| failed(&e))?;
     let analysis = lin.analyse().map_err(|e| failed(&e))?;
-    let report = LinearizationReport::new(&model, &lin, &analysis);
+    let mut report = LinearizationReport::new(&model, &lin, &analysis);
+    if sas {
+        let closed = lin.analyse_with_sas(&model.sas).map_err(|e| failed(&e))?;
+        report.sas = Some(SasReport::new(&closed));
+    }
     if json {
         let text =
             serde_json::to_string_pretty(&report).map_err(|e| CliError::Other(e.to_string()))?;

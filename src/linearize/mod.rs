@@ -32,6 +32,7 @@ mod modes;
 mod polynomial;
 mod report;
 mod routh;
+mod sas;
 mod steps;
 mod system;
 
@@ -41,12 +42,13 @@ pub use handbook::HandbookLongitudinal;
 pub use jacobian::{CONTROLS, RIGID_STATES};
 pub use modes::{Mode, ModeKind, ZERO_ROOT_FRACTION, is_zero_root, name_modes};
 pub use polynomial::{Polynomial, polynomial_determinant};
-pub use report::LinearizationReport;
+pub use report::{LinearizationReport, SasReport};
 pub use routh::{
     Discriminant, RouthCriteria, routh_criteria, routh_first_column, unstable_root_count,
 };
+pub use sas::{SasAnalysis, control_name, sas_compensator};
 pub use steps::StepSizes;
-pub use system::{Compensator, LinearSystem, SystemError};
+pub use system::{Compensator, LinearSystem, RATE_SUFFIX, SystemError};
 
 use crate::aircraft::Model;
 use crate::dynamics::MassProperties;
@@ -104,6 +106,8 @@ pub enum LinearizeError {
         variable: String,
     },
     System(SystemError),
+    /// The SAS-on system was asked for an aircraft without `[sas]` channels.
+    NoSas,
 }
 
 impl fmt::Display for LinearizeError {
@@ -133,6 +137,10 @@ impl fmt::Display for LinearizeError {
                 "the model's loads are not finite when {variable} is perturbed"
             ),
             LinearizeError::System(e) => write!(f, "{e}"),
+            LinearizeError::NoSas => write!(
+                f,
+                "the aircraft has no [sas] channels to close (--sas on needs at least one)"
+            ),
         }
     }
 }

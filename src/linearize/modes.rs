@@ -37,6 +37,8 @@ pub enum ModeKind {
     Heading,
     /// A component state (dynamic inflow) dominant.
     Inflow,
+    /// A SAS state (`sas.<channel>.<state>`) dominant: the compensator's own mode.
+    Sas,
     /// Lateral velocity dominant, or no pattern above.
     Other,
 }
@@ -117,8 +119,8 @@ const RIGID_RATES: [&str; 3] = ["p", "q", "r"];
 /// out because a rate is λ times its attitude and would only repeat it. Components are scaled
 /// so the largest is 1.
 ///
-/// Rules: a zero root with heading dominant is the heading mode; a component state dominant is
-/// inflow; otherwise the larger of the longitudinal (u, w, θ) and lateral (v, φ, ψ) groups
+/// Rules: a zero root with heading dominant is the heading mode; a SAS state
+/// (`sas.<channel>.<state>`) dominant is a SAS mode, another component state inflow; otherwise the larger of the longitudinal (u, w, θ) and lateral (v, φ, ψ) groups
 /// decides. Longitudinal pairs are the phugoid when u or θ leads and w is below u, otherwise
 /// the short period; longitudinal real roots are heave (w leads), pitch (θ leads) or a split
 /// phugoid (u leads). Lateral pairs are the Dutch roll; of the real lateral roots led by roll,
@@ -175,6 +177,8 @@ pub fn name_modes(
             } else {
                 ModeKind::Other
             }
+        } else if leader.starts_with("sas.") {
+            ModeKind::Sas
         } else if !leader.is_empty() && !rigid(&leader) {
             ModeKind::Inflow
         } else if lon >= lat {
@@ -243,6 +247,7 @@ fn label(m: &Mode) -> String {
         ModeKind::DutchRoll => "Dutch roll".into(),
         ModeKind::Heading => "heading".into(),
         ModeKind::Inflow => "inflow".into(),
+        ModeKind::Sas => "SAS".into(),
         ModeKind::Other => {
             if m.is_oscillatory() {
                 "oscillation".into()

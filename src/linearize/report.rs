@@ -4,7 +4,7 @@
 //! their units, the characteristic equations with Routh's criteria, and the steps used.
 
 use super::polynomial::significant;
-use super::{Analysis, CharacteristicEquation, Linearization, Mode, RouthCriteria};
+use super::{Analysis, CharacteristicEquation, Linearization, Mode, RouthCriteria, SasAnalysis};
 use crate::aircraft::Model;
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
@@ -93,6 +93,57 @@ pub struct LinearizationReport {
     pub characteristic_equations: Vec<EquationReport>,
     /// The central-difference step of each variable, SI.
     pub steps: NamedValues,
+    /// The aircraft with its SAS closed (`--sas on`); absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sas: Option<SasReport>,
+}
+
+/// The augmented (SAS-on) system, reported: key `sas` of the JSON.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SasReport {
+    pub channels: Vec<String>,
+    /// Aircraft states, then the SAS states (`sas.<channel>.<state>`).
+    pub states: Vec<String>,
+    pub controls: Vec<String>,
+    #[serde(rename = "A")]
+    pub a: Vec<Vec<f64>>,
+    #[serde(rename = "B")]
+    pub b: Vec<Vec<f64>>,
+    pub characteristic_equation: EquationReport,
+    /// [re, im], by decreasing real part.
+    pub eigenvalues: Vec<[f64; 2]>,
+    pub modes: Vec<Mode>,
+    /// The law's command at the trim state, deg (zero in level flight; see
+    /// [`SasAnalysis::trim_commands_rad`]).
+    pub trim_commands_deg: NamedValues,
+}
+
+fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| m.row(i).iter().copied().collect())
+        .collect()
+}
+
+impl SasReport {
+    pub fn new(s: &SasAnalysis) -> Self {
+        Self {
+            channels: s.channels.clone(),
+            states: s.system.state_names.clone(),
+            controls: s.system.control_names.clone(),
+            a: rows(&s.system.a),
+            b: rows(&s.system.b),
+            characteristic_equation: EquationReport::new("sas_on", &s.equation),
+            eigenvalues: s.equation.roots.iter().map(|r| [r.re, r.im]).collect(),
+            modes: s.modes.clone(),
+            trim_commands_deg: Named(
+                super::CONTROLS
+                    .iter()
+                    .zip(s.trim_commands_rad)
+                    .map(|(n, v)| (n.to_string(), v.to_degrees()))
+                    .collect(),
+            ),
+        }
+    }
 }
 
 impl LinearizationReport {
@@ -100,11 +151,6 @@ impl LinearizationReport {
         let c = &lin.trim.condition;
         let tc = &lin.trim.controls;
         let euler = lin.trim.state.euler();
-        let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
-            (0..m.nrows())
-                .map(|i| m.row(i).iter().copied().collect())
-                .collect()
-        };
         let d = &lin.derivatives.list;
         Self {
             aircraft: model.name.clone(),
@@ -171,6 +217,7 @@ impl LinearizationReport {
                 EquationReport::new("lateral_no_heading", &analysis.lateral_no_heading),
             ],
             steps: Named(lin.steps_used.clone()),
+            sas: None,
         }
     }
 }
@@ -202,7 +249,11 @@ fn matrix(
 
 /// The part of a component-state name after the component (`main_rotor.inflow_lambda0` →
 /// `inflow_lambda0`), for column headings.
+/// SAS states keep their channel (`sas.pitch.lag_state_rad` → `pitch.lag_state_rad`).
 fn short(name: &str) -> &str {
+    if let Some(rest) = name.strip_prefix("sas.") {
+        return rest;
+    }
     name.rsplit('.').next().unwrap_or(name)
 }
 
@@ -262,59 +313,87 @@ impl fmt::Display for LinearizationReport {
 
         writeln!(f, "\nCharacteristic equations det(λI - A) = 0")?;
         for e in &self.characteristic_equations {
-            let poly = super::Polynomial::new(e.coefficients.clone());
-            writeln!(f, "  {} ({}): {poly} = 0", e.name, e.states.join(", "))?;
-            write!(
-                f,
-                "    Routh ({}, zero roots removed: {}): coefficients positive {}",
-                e.routh.rule, e.zero_roots, e.routh.coefficients_positive
-            )?;
-            for d in &e.routh.discriminants {
-                write!(f, ", {} = {}", d.name, significant(d.value, 5))?;
-            }
-            writeln!(
-                f,
-                " => {}",
-                if e.routh.stable {
-                    "stable"
-                } else {
-                    "not stable"
-                }
-            )?;
+            equation(f, e)?;
         }
 
         writeln!(f, "\nModes (coupled system)")?;
-        writeln!(
-            f,
-            "{:<28} {:>11} {:>11} {:>10} {:>8} {:>9} {:>9} {:>9} {:>9}  dominant",
-            "mode", "re 1/s", "im rad/s", "wn rad/s", "zeta", "P s", "T s", "T1/2 s", "T2 s"
-        )?;
-        for m in &self.modes {
-            let dominant: Vec<String> = m
-                .dominant
-                .iter()
-                .take(4)
-                .map(|(n, w)| format!("{} {:.2}", short(n), w))
-                .collect();
+        modes(f, &self.modes)?;
+        if let Some(s) = &self.sas {
             writeln!(
                 f,
-                "{:<28} {:>11} {:>11} {:>10} {:>8} {:>9} {:>9} {:>9} {:>9}  {}",
-                m.name,
-                significant(m.real_per_s, 4),
-                significant(m.imag_rad_s, 4),
-                significant(m.natural_frequency_rad_s, 4),
-                if m.damping_ratio.is_finite() {
-                    format!("{:.3}", m.damping_ratio)
-                } else {
-                    "-".into()
-                },
-                opt(m.period_s),
-                opt(m.time_constant_s),
-                opt(m.time_to_half_s),
-                opt(m.time_to_double_s),
-                dominant.join(", ")
+                "\nWith the SAS closed (channels {}; states {})",
+                s.channels.join(", "),
+                s.states.len()
             )?;
+            write!(f, "SAS command at the trim state:")?;
+            for (n, v) in &s.trim_commands_deg.0 {
+                write!(f, " {n} {v:.3e} deg")?;
+            }
+            writeln!(f)?;
+            writeln!(f, "\nState matrix A, SAS on (SI)")?;
+            matrix(f, &s.a, &s.states, &s.states)?;
+            writeln!(f, "\nCharacteristic equation, SAS on")?;
+            equation(f, &s.characteristic_equation)?;
+            writeln!(f, "\nModes, SAS on")?;
+            modes(f, &s.modes)?;
         }
         Ok(())
     }
+}
+
+fn equation(f: &mut fmt::Formatter<'_>, e: &EquationReport) -> fmt::Result {
+    let poly = super::Polynomial::new(e.coefficients.clone());
+    writeln!(f, "  {} ({}): {poly} = 0", e.name, e.states.join(", "))?;
+    write!(
+        f,
+        "    Routh ({}, zero roots removed: {}): coefficients positive {}",
+        e.routh.rule, e.zero_roots, e.routh.coefficients_positive
+    )?;
+    for d in &e.routh.discriminants {
+        write!(f, ", {} = {}", d.name, significant(d.value, 5))?;
+    }
+    writeln!(
+        f,
+        " => {}",
+        if e.routh.stable {
+            "stable"
+        } else {
+            "not stable"
+        }
+    )
+}
+
+fn modes(f: &mut fmt::Formatter<'_>, modes: &[Mode]) -> fmt::Result {
+    writeln!(
+        f,
+        "{:<28} {:>11} {:>11} {:>10} {:>8} {:>9} {:>9} {:>9} {:>9}  dominant",
+        "mode", "re 1/s", "im rad/s", "wn rad/s", "zeta", "P s", "T s", "T1/2 s", "T2 s"
+    )?;
+    for m in modes {
+        let dominant: Vec<String> = m
+            .dominant
+            .iter()
+            .take(4)
+            .map(|(n, w)| format!("{} {:.2}", short(n), w))
+            .collect();
+        writeln!(
+            f,
+            "{:<28} {:>11} {:>11} {:>10} {:>8} {:>9} {:>9} {:>9} {:>9}  {}",
+            m.name,
+            significant(m.real_per_s, 4),
+            significant(m.imag_rad_s, 4),
+            significant(m.natural_frequency_rad_s, 4),
+            if m.damping_ratio.is_finite() {
+                format!("{:.3}", m.damping_ratio)
+            } else {
+                "-".into()
+            },
+            opt(m.period_s),
+            opt(m.time_constant_s),
+            opt(m.time_to_half_s),
+            opt(m.time_to_double_s),
+            dominant.join(", ")
+        )?;
+    }
+    Ok(())
 }

@@ -33,7 +33,8 @@ pub struct Compensator {
     pub d: DMatrix<f64>,
     /// Names of the compensator's own states (appended to the plant's).
     pub state_names: Vec<String>,
-    /// The plant states it measures, in the order of the columns of B_c and D_c.
+    /// The plant states it measures, in the order of the columns of B_c and D_c; a name
+    /// ending in `_dot` measures that state's rate (see [`LinearSystem::augment`]).
     pub measured_states: Vec<String>,
     /// The plant controls its output adds to, in the order of the rows of C_c and D_c.
     pub commanded_controls: Vec<String>,
@@ -60,6 +61,9 @@ pub enum SystemError {
     /// The coefficients of the highest derivatives (mass and inertia terms of a handbook
     /// derivative set) form a singular matrix, so the rates cannot be solved for.
     SingularMassMatrix,
+    /// A compensator fed back a rate that its own output drives, with loop gain exactly one:
+    /// I − D_c D_y E is singular and the loop has no solution.
+    AlgebraicLoop,
     Eigen(EigenError),
 }
 
@@ -87,6 +91,10 @@ impl fmt::Display for SystemError {
                 f,
                 "the inertia coefficients (X_u_dot, Z_w_dot, M_theta_ddot, ...) form a singular matrix"
             ),
+            SystemError::AlgebraicLoop => write!(
+                f,
+                "the compensator feeds back a rate its own output drives with unit loop gain (I - D_c D_y E is singular)"
+            ),
             SystemError::Eigen(e) => write!(f, "{e}"),
         }
     }
@@ -99,6 +107,9 @@ impl From<EigenError> for SystemError {
         SystemError::Eigen(e)
     }
 }
+
+/// The suffix that names a state's rate among a compensator's measurements (`q_dot`).
+pub const RATE_SUFFIX: &str = "_dot";
 
 fn shape(
     matrix: &'static str,
@@ -232,17 +243,33 @@ impl LinearSystem {
         )
     }
 
-    /// Closes the loop through `k`: with y the measured plant states and δu the compensator's
-    /// output added to the commanded plant controls (u = u_pilot + δu),
+    /// Closes the loop through `k`: with y the measured plant quantities and δu the
+    /// compensator's output added to the commanded plant controls (u = u_pilot + δu).
+    ///
+    /// A measured name is a plant state (`q`) or, with the suffix `_dot`, its rate (`q_dot`,
+    /// row q of A x + B u): y = C_y x + D_y u, where a state's row of C_y is a unit row and a
+    /// rate's rows of (C_y, D_y) are the plant's rows of (A, B). With E placing δu among the
+    /// controls, δu = C_c x_c + D_c (C_y x + D_y (u_pilot + E δu)) is solved for δu,
+    ///
+    /// ```text
+    /// δu = Q (C_c x_c + D_c C_y x + D_c D_y u_pilot),   Q = (I − D_c D_y E)⁻¹,
+    /// ẋ   = A x + B u_pilot + B E δu,
+    /// ẋ_c = A_c x_c + B_c (C_y x + D_y u_pilot + D_y E δu),
+    /// ```
+    ///
+    /// which without measured rates (D_y = 0, Q = I) is the familiar
     ///
     /// ```text
     /// d/dt [x  ]   [A + B_k D_c C_y   B_k C_c] [x  ]   [B]
     ///      [x_c] = [B_c C_y           A_c    ] [x_c] + [0] u_pilot
     /// ```
     ///
-    /// where C_y selects the measured states and B_k the commanded columns of B. The result has
-    /// the plant's controls (now the pilot's) and the plant's states followed by the
-    /// compensator's. Sign convention: δu adds; a damper δB₁ = −K q has D_c = −K.
+    /// with B_k = B E the commanded columns of B. A measured rate that the compensator's own
+    /// output drives is an algebraic loop; Q solves it exactly (the continuous-time limit of
+    /// the simulation, which hands the SAS the previous step's accelerations), and a loop with
+    /// I − D_c D_y E singular is an error. The result has the plant's controls (now the
+    /// pilot's) and the plant's states followed by the compensator's. Sign convention: δu
+    /// adds; a damper δB₁ = −K q has D_c = −K.
     pub fn augment(&self, k: &Compensator) -> Result<LinearSystem, SystemError> {
         let (n, m) = (self.state_names.len(), self.control_names.len());
         let nc = k.state_names.len();
@@ -252,18 +279,50 @@ impl LinearSystem {
         shape("B_c", &k.b, (nc, ny))?;
         shape("C_c", &k.c, (nu, nc))?;
         shape("D_c", &k.d, (nu, ny))?;
-        let y = indices(&self.state_names, &k.measured_states, "states")?;
+        let mut c_y = DMatrix::zeros(ny, n);
+        let mut d_y = DMatrix::zeros(ny, m);
+        for (i, name) in k.measured_states.iter().enumerate() {
+            if let Some(j) = self.state_index(name) {
+                c_y[(i, j)] = 1.0;
+                continue;
+            }
+            let rate_of = name
+                .strip_suffix(RATE_SUFFIX)
+                .and_then(|s| self.state_index(s));
+            let Some(j) = rate_of else {
+                return Err(SystemError::UnknownName {
+                    name: name.clone(),
+                    among: "states or their rates",
+                });
+            };
+            c_y.row_mut(i).copy_from(&self.a.row(j));
+            d_y.row_mut(i).copy_from(&self.b.row(j));
+        }
         let cmd = indices(&self.control_names, &k.commanded_controls, "controls")?;
-        let c_y = DMatrix::from_fn(ny, n, |i, j| if y[i] == j { 1.0 } else { 0.0 });
-        let b_k = DMatrix::from_fn(n, nu, |i, j| self.b[(i, cmd[j])]);
+        let e = DMatrix::from_fn(m, nu, |i, j| if cmd[j] == i { 1.0 } else { 0.0 });
+        let loop_matrix = DMatrix::identity(nu, nu) - &k.d * &d_y * &e;
+        let Some(q) = loop_matrix.try_inverse() else {
+            return Err(SystemError::AlgebraicLoop);
+        };
+        // δu = G_x x + G_c x_c + G_u u_pilot.
+        let g_x = &q * &k.d * &c_y;
+        let g_c = &q * &k.c;
+        let g_u = &q * &k.d * &d_y;
+        let b_k = &self.b * &e;
         let mut a = DMatrix::zeros(n + nc, n + nc);
         a.view_mut((0, 0), (n, n))
-            .copy_from(&(&self.a + &b_k * &k.d * &c_y));
-        a.view_mut((0, n), (n, nc)).copy_from(&(&b_k * &k.c));
-        a.view_mut((n, 0), (nc, n)).copy_from(&(&k.b * &c_y));
-        a.view_mut((n, n), (nc, nc)).copy_from(&k.a);
+            .copy_from(&(&self.a + &b_k * &g_x));
+        a.view_mut((0, n), (n, nc)).copy_from(&(&b_k * &g_c));
+        let y_e = &d_y * &e;
+        a.view_mut((n, 0), (nc, n))
+            .copy_from(&(&k.b * (&c_y + &y_e * &g_x)));
+        a.view_mut((n, n), (nc, nc))
+            .copy_from(&(&k.a + &k.b * &y_e * &g_c));
         let mut b = DMatrix::zeros(n + nc, m);
-        b.view_mut((0, 0), (n, m)).copy_from(&self.b);
+        b.view_mut((0, 0), (n, m))
+            .copy_from(&(&self.b + &b_k * &g_u));
+        b.view_mut((n, 0), (nc, m))
+            .copy_from(&(&k.b * (&d_y + &y_e * &g_u)));
         let mut names = self.state_names.clone();
         names.extend(k.state_names.iter().cloned());
         LinearSystem::new(a, b, names, self.control_names.clone())
