@@ -131,3 +131,38 @@ fn subsystems_and_malformed_input() {
     nan.a[(0, 0)] = f64::NAN;
     assert!(nan.eigenvalues().is_err());
 }
+
+#[test]
+fn measured_rate_closes_an_algebraic_loop_on_the_pilot_input_too() {
+    // ẋ₂ = u with u = u_p + k ẋ₂ (a measured rate, `x2_dot`): ẋ₂ = u_p/(1 − k), so B's
+    // second row becomes 1/(1 − k) and A is unchanged (ẋ₂ does not depend on x).
+    let k = 0.25;
+    let comp = Compensator {
+        a: DMatrix::zeros(0, 0),
+        b: DMatrix::zeros(0, 1),
+        c: DMatrix::zeros(1, 0),
+        d: DMatrix::from_element(1, 1, k),
+        state_names: vec![],
+        measured_states: names(&["x2_dot"]),
+        commanded_controls: names(&["u"]),
+    };
+    let closed = double_integrator().augment(&comp).unwrap();
+    assert_eq!(closed.a, double_integrator().a);
+    assert!((closed.b[(1, 0)] - 1.0 / (1.0 - k)).abs() < 1e-15);
+    assert_eq!(closed.b[(0, 0)], 0.0);
+    // With a lag state measuring the rate: ẋ_c = ẋ₂ − x_c, u = u_p − x_c. Then
+    // ẋ₂ = u_p − x_c and ẋ_c = u_p − 2x_c: the lag sees the pilot's input directly.
+    let lag = Compensator {
+        a: DMatrix::from_element(1, 1, -1.0),
+        b: DMatrix::from_element(1, 1, 1.0),
+        c: DMatrix::from_element(1, 1, -1.0),
+        d: DMatrix::zeros(1, 1),
+        state_names: names(&["lag"]),
+        measured_states: names(&["x2_dot"]),
+        commanded_controls: names(&["u"]),
+    };
+    let closed = double_integrator().augment(&lag).unwrap();
+    let want_a = DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, -2.0]);
+    assert!((&closed.a - want_a).amax() < 1e-15, "{}", closed.a);
+    assert_eq!(closed.b, DMatrix::from_row_slice(3, 1, &[0.0, 1.0, 1.0]));
+}
