@@ -303,6 +303,18 @@ fn single_rotor_mu_03_formal_and_simplified() {
     // E = −0.00694 against the printed −0.00761 (9 %; notes §6.1 found the same). A 1.2 %
     // change in M_u alone would close it, so the formal method carried digits or terms the
     // table does not show. The slow roots move with E; the pair barely does.
+    //
+    // Why, as far as the document allows: the seed's Table III is legible and reads as the
+    // notes have it (L13244-13278), so it is not an OCR slip. The printing rounds each
+    // derivative to 4-5 figures (≤ 0.04 % for M_u = 13.67), far less than the 1.2 % needed.
+    // A search over every single derivative and every pair (solving D and E exactly, then
+    // checking B and C) finds no digit-level misprint that reproduces all four printed
+    // coefficients: the smallest fit is M_u 13.67 → 13.51 with X_u −6.51 → −6.49 (B–E then
+    // within 5e-5), the next Z_u 18.53 → 18.72 with X_u −6.51 → −6.47 — changes of ~1 % in a
+    // derivative, not misprints. D also misses by 0.37 % with the table as printed. So the
+    // formal column's quartic was evaluated from derivatives slightly different from those
+    // printed (unrounded intermediate values, or a term such as an M_ẇ the table zeroes);
+    // which, the handbook does not show. The check below pins the M_u sensitivity.
     let slow: Vec<f64> = roots.iter().filter(|r| r.im == 0.0).map(|r| r.re).collect();
     let (pos, neg) = (slow[0], slow[1]);
     assert!(
@@ -315,6 +327,16 @@ fn single_rotor_mu_03_formal_and_simplified() {
         .unwrap()
         .coefficients()[4];
     assert!((e + 0.006941).abs() < 1e-6, "E = {e}");
+    let m_u_fit = single_rotor({
+        let mut c = MU03_FORMAL;
+        c[0] = -6.49; // X_u
+        c[10] = 13.51; // M_u
+        c
+    });
+    let fitted = monic(&m_u_fit);
+    for (got, want) in fitted[1..].iter().zip([1.97472, 4.65925, 0.26817, -0.00761]) {
+        assert!(((got - want) / want).abs() < 1e-3, "fit: {got} vs {want}");
+    }
     // B, C, D agree with the printed 1.97472, 4.65925, 0.26817 to 0.4 % (notes §6.1).
     let m = monic(&formal);
     for (got, want) in m[1..4].iter().zip([1.97472, 4.65925, 0.26817]) {
