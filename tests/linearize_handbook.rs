@@ -334,7 +334,10 @@ fn single_rotor_mu_03_formal_and_simplified() {
         c
     });
     let fitted = monic(&m_u_fit);
-    for (got, want) in fitted[1..].iter().zip([1.97472, 4.65925, 0.26817, -0.00761]) {
+    for (got, want) in fitted[1..]
+        .iter()
+        .zip([1.97472, 4.65925, 0.26817, -0.00761])
+    {
         assert!(((got - want) / want).abs() < 1e-3, "fit: {got} vs {want}");
     }
     // B, C, D agree with the printed 1.97472, 4.65925, 0.26817 to 0.4 % (notes §6.1).

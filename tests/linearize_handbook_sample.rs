@@ -170,7 +170,13 @@ fn handbook_sample_longitudinal_set_beside_section_9_1() {
     // Inertia and kinematics: X_u̇ = Z_ẇ = −m, M_θ̈ = −I_yy, X_θ = −W cos θ₀, Z_θ̇ ≈ m U₀. The
     // file's weight and I_yy are the table's (5300 lb, 8400 slug·ft²) and 207 ft/s is its
     // speed, so these agree to the table's rounding and g (32.17 vs 32.174 ft/s²): 0.5 %.
-    for name in ["X_u_dot", "Z_w_dot", "M_theta_ddot", "X_theta", "Z_theta_dot"] {
+    for name in [
+        "X_u_dot",
+        "Z_w_dot",
+        "M_theta_ddot",
+        "X_theta",
+        "Z_theta_dot",
+    ] {
         let r = ours(&h, name) / handbook(name);
         assert!((r - 1.0).abs() < 5e-3, "{name}: ratio {r}");
     }
@@ -212,25 +218,89 @@ fn handbook_sample_derivative_signs_are_physical() {
     // (name, expected sign, why). Axes: x forward, y right, z down; B₁ forward, A₁ right;
     // positive θ₀TR pushes the tail right (the handbook's sense, notes N§3.1).
     let signs: [(&str, f64, &str); 17] = [
-        ("X_u", -1.0, "more speed, more fuselage drag and rotor H-force, and flap-back tilts the thrust aft"),
-        ("Z_w", -1.0, "a downward velocity raises the blade angle of attack: more thrust, upward (heave damping)"),
-        ("M_q", -1.0, "the disc lags the shaft in pitch and the tail's angle of attack opposes the rate (pitch damping)"),
-        ("L_p", -1.0, "the disc lags the shaft in roll: the thrust tilts against the rate (roll damping)"),
-        ("N_r", -1.0, "yaw rate changes the tail rotor's and the fin's inflow against the rate (yaw damping)"),
-        ("Y_v", -1.0, "sideslip to the right meets the fuselage, fin and tail-rotor side force to the left"),
-        ("N_v", 1.0, "the fin and tail rotor aft of the c.g. turn the nose into the wind (weathercock stability)"),
-        ("L_v", -1.0, "the disc flaps away from a wind from the right and rolls the aircraft left (dihedral effect)"),
-        ("M_w", -1.0, "at μ = 0.3 the tail's angle-of-attack stability outweighs the rotor's (handbook §9.1 M_w < 0)"),
+        (
+            "X_u",
+            -1.0,
+            "more speed, more fuselage drag and rotor H-force, and flap-back tilts the thrust aft",
+        ),
+        (
+            "Z_w",
+            -1.0,
+            "a downward velocity raises the blade angle of attack: more thrust, upward (heave damping)",
+        ),
+        (
+            "M_q",
+            -1.0,
+            "the disc lags the shaft in pitch and the tail's angle of attack opposes the rate (pitch damping)",
+        ),
+        (
+            "L_p",
+            -1.0,
+            "the disc lags the shaft in roll: the thrust tilts against the rate (roll damping)",
+        ),
+        (
+            "N_r",
+            -1.0,
+            "yaw rate changes the tail rotor's and the fin's inflow against the rate (yaw damping)",
+        ),
+        (
+            "Y_v",
+            -1.0,
+            "sideslip to the right meets the fuselage, fin and tail-rotor side force to the left",
+        ),
+        (
+            "N_v",
+            1.0,
+            "the fin and tail rotor aft of the c.g. turn the nose into the wind (weathercock stability)",
+        ),
+        (
+            "L_v",
+            -1.0,
+            "the disc flaps away from a wind from the right and rolls the aircraft left (dihedral effect)",
+        ),
+        (
+            "M_w",
+            -1.0,
+            "at μ = 0.3 the tail's angle-of-attack stability outweighs the rotor's (handbook §9.1 M_w < 0)",
+        ),
         ("Z_theta0", -1.0, "more collective, more thrust, upward"),
-        ("X_B1", 1.0, "forward cyclic tilts the disc and the thrust forward"),
-        ("M_B1", -1.0, "forward cyclic tilts the thrust forward above the c.g.: nose down"),
-        ("L_A1", 1.0, "right cyclic tilts the thrust right above the c.g.: roll right"),
+        (
+            "X_B1",
+            1.0,
+            "forward cyclic tilts the disc and the thrust forward",
+        ),
+        (
+            "M_B1",
+            -1.0,
+            "forward cyclic tilts the thrust forward above the c.g.: nose down",
+        ),
+        (
+            "L_A1",
+            1.0,
+            "right cyclic tilts the thrust right above the c.g.: roll right",
+        ),
         ("Y_A1", 1.0, "right cyclic tilts the thrust to the right"),
-        ("N_theta0", 1.0, "more collective, more rotor torque; the reaction on a counter-clockwise rotor yaws the nose right"),
-        ("Y_theta0TR", 1.0, "more tail-rotor pitch, more tail-rotor thrust to the right"),
-        ("N_theta0TR", -1.0, "that thrust acts aft of the c.g.: nose left"),
+        (
+            "N_theta0",
+            1.0,
+            "more collective, more rotor torque; the reaction on a counter-clockwise rotor yaws the nose right",
+        ),
+        (
+            "Y_theta0TR",
+            1.0,
+            "more tail-rotor pitch, more tail-rotor thrust to the right",
+        ),
+        (
+            "N_theta0TR",
+            -1.0,
+            "that thrust acts aft of the c.g.: nose left",
+        ),
     ];
     for (name, sign, why) in signs {
-        assert!(d(name) * sign > 0.0, "{name} = {} should be {sign:+}: {why}", d(name));
+        assert!(
+            d(name) * sign > 0.0,
+            "{name} = {} should be {sign:+}: {why}",
+            d(name)
+        );
     }
 }
