@@ -78,6 +78,10 @@ enum Command {
         /// `on`: also close the aircraft's [sas] channels and report the augmented system.
         #[arg(long, value_enum, default_value = "off")]
         sas: OnOff,
+        /// Draw the roots in the complex plane (a root locus for a speed sweep), `.png` or
+        /// `.svg`.
+        #[arg(long)]
+        plot: Option<PathBuf>,
     },
 }
 
@@ -91,7 +95,8 @@ pub enum OnOff {
 /// A flight condition on the command line; every value takes a unit (`160kt`, `4000ft`).
 #[derive(Debug, clap::Args)]
 pub struct ConditionArgs {
-    /// True airspeed, e.g. `160kt`, `207ft/s`.
+    /// True airspeed, e.g. `160kt`, `207ft/s`; for `linearize` also a sweep START..END:STEP,
+    /// e.g. `0kt..160kt:20kt`.
     #[arg(long)]
     speed: String,
     /// Pressure altitude.
@@ -121,6 +126,12 @@ fn quantity(option: &str, text: &str, kind: QuantityKind) -> Result<f64, CliErro
 
 impl ConditionArgs {
     pub fn condition(&self) -> Result<TrimCondition, CliError> {
+        let speed = quantity("speed", &self.speed, QuantityKind::VELOCITY)?;
+        self.condition_at(speed)
+    }
+
+    /// The condition with the airspeed given (for a sweep, whose `--speed` is a range).
+    pub fn condition_at(&self, airspeed_m_s: f64) -> Result<TrimCondition, CliError> {
         let temperature = match (&self.temperature, &self.isa_offset) {
             (Some(t), _) => TemperatureSpec::Absolute(Temperature::from_si(quantity(
                 "temperature",
@@ -135,7 +146,7 @@ impl ConditionArgs {
             (None, None) => TemperatureSpec::Standard,
         };
         Ok(TrimCondition {
-            airspeed_m_s: quantity("speed", &self.speed, QuantityKind::VELOCITY)?,
+            airspeed_m_s,
             pressure_altitude_m: quantity("altitude", &self.altitude, QuantityKind::LENGTH)?,
             temperature,
             climb_rate_m_s: quantity("climb", &self.climb, QuantityKind::VELOCITY)?,
@@ -194,7 +205,15 @@ pub fn main() -> ExitCode {
             json,
             check_steps,
             sas,
-        }) => linearize(&aircraft, &condition, json, check_steps, sas == OnOff::On),
+            plot,
+        }) => linearize(
+            &aircraft,
+            &condition,
+            json,
+            check_steps,
+            sas == OnOff::On,
+            plot.as_deref(),
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -307,12 +326,13 @@ fn linearize(
     json: bool,
     check_steps: bool,
     sas: bool,
+    plot: Option<&Path>,
 ) -> Result<(), CliError> {
     use crate::linearize::{
-        LinearizationReport, SasReport, StepSizes, linearize, step_convergence,
+        LinearizationReport, SasReport, SpeedRange, StepSizes, draw_root_locus, linearize,
+        step_convergence, sweep,
     };
     let model = Model::load(aircraft)?;
-    let condition = args.condition()?;
     let failed = |e: &dyn std::fmt::Display| {
         CliError::Other(format!(
             "{}: linearize at {}: {e}",
@@ -326,9 +346,59 @@ fn linearize(
             aircraft.display()
         )));
     }
+    if let Some(out) = plot {
+        crate::plot::PlotFormat::from_path(out).map_err(|e| CliError::Usage(e.to_string()))?;
+    }
+    let range = SpeedRange::is_range(&args.speed)
+        .then(|| SpeedRange::parse(&args.speed))
+        .transpose()
+        .map_err(|e| CliError::Usage(format!("--speed: {e}")))?;
+    let steps = StepSizes::default();
+    let speeds = match range {
+        Some(r) => r.speeds(),
+        None => vec![quantity("speed", &args.speed, QuantityKind::VELOCITY)?],
+    };
+    let condition = args.condition_at(speeds[0])?;
+    let draw = |result: &crate::linearize::Sweep| -> Result<(), CliError> {
+        if let Some(out) = plot {
+            draw_root_locus(result, out).map_err(|e| CliError::Other(e.to_string()))?;
+            eprintln!("roots -> {}", out.display());
+        }
+        Ok(())
+    };
+    if range.is_some() {
+        if check_steps {
+            return Err(CliError::Usage(
+                "--check-steps applies to one speed, not a sweep".into(),
+            ));
+        }
+        let result = sweep(
+            &model,
+            &condition,
+            &speeds,
+            STANDARD_GRAVITY_M_S2,
+            &steps,
+            sas,
+        );
+        if json {
+            let text = serde_json::to_string_pretty(&result)
+                .map_err(|e| CliError::Other(e.to_string()))?;
+            print_stdout(format_args!("{text}\n"));
+        } else {
+            print_stdout(format_args!("{result}"));
+        }
+        draw(&result)?;
+        return if result.succeeded() == 0 {
+            Err(CliError::Other(format!(
+                "{}: no speed of the sweep trimmed",
+                aircraft.display()
+            )))
+        } else {
+            Ok(())
+        };
+    }
     let point =
         crate::trim::trim(&model, &condition, STANDARD_GRAVITY_M_S2).map_err(|e| failed(&e))?;
-    let steps = StepSizes::default();
     let lin = linearize(&model, &point, STANDARD_GRAVITY_M_S2, &steps).map_err(|e| failed(&e))?;
     let analysis = lin.analyse().map_err(|e| failed(&e))?;
     let mut report = LinearizationReport::new(&model, &lin, &analysis);
@@ -350,6 +420,16 @@ fn linearize(
             "halving every step changes the derivatives by at most {:.3e} (relative, {name})",
             change
         );
+    }
+    if plot.is_some() {
+        draw(&sweep(
+            &model,
+            &condition,
+            &speeds,
+            STANDARD_GRAVITY_M_S2,
+            &steps,
+            sas,
+        ))?;
     }
     Ok(())
 }

@@ -403,14 +403,33 @@ pub fn plot_log_with(
         path: out.to_path_buf(),
         reason,
     })?;
+    write_figure(out, format, figure.svg, figure.width_px, figure.height_px)?;
+    Ok(PlotSummary {
+        output: out.to_path_buf(),
+        format,
+        width_px: figure.width_px,
+        height_px: figure.height_px,
+        time_range_s: figure.time_range_s,
+        series: figure.series,
+        truncated: loaded.truncated,
+    })
+}
+
+/// Writes an SVG figure to `out` as `format` (rasterized for PNG, see the module notes),
+/// creating the folder. Also used by the linearizer's root-locus picture.
+pub(crate) fn write_figure(
+    out: &Path,
+    format: PlotFormat,
+    svg: String,
+    width_px: u32,
+    height_px: u32,
+) -> Result<(), PlotError> {
     let bytes = match format {
-        PlotFormat::Svg => figure.svg.into_bytes(),
+        PlotFormat::Svg => svg.into_bytes(),
         PlotFormat::Png => {
-            svg_to_png(&figure.svg, figure.width_px, figure.height_px).map_err(|reason| {
-                PlotError::Render {
-                    path: out.to_path_buf(),
-                    reason,
-                }
+            svg_to_png(&svg, width_px, height_px).map_err(|reason| PlotError::Render {
+                path: out.to_path_buf(),
+                reason,
             })?
         }
     };
@@ -426,15 +445,7 @@ pub fn plot_log_with(
         action: "cannot write file",
         source,
     })?;
-    Ok(PlotSummary {
-        output: out.to_path_buf(),
-        format,
-        width_px: figure.width_px,
-        height_px: figure.height_px,
-        time_range_s: figure.time_range_s,
-        series: figure.series,
-        truncated: loaded.truncated,
-    })
+    Ok(())
 }
 
 fn check_options(options: &PlotOptions, panels: usize) -> Result<(), PlotError> {

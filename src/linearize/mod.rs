@@ -28,18 +28,21 @@ mod derivatives;
 mod eigen;
 mod handbook;
 mod jacobian;
+mod locus;
 mod modes;
 mod polynomial;
 mod report;
 mod routh;
 mod sas;
 mod steps;
+mod sweep;
 mod system;
 
 pub use derivatives::{Derivative, Derivatives};
 pub use eigen::{EigenError, characteristic_polynomial, eigenvalues, eigenvector};
 pub use handbook::HandbookLongitudinal;
 pub use jacobian::{CONTROLS, RIGID_STATES};
+pub use locus::{draw_root_locus, root_locus_svg};
 pub use modes::{Mode, ModeKind, ZERO_ROOT_FRACTION, is_zero_root, name_modes};
 pub use polynomial::{Polynomial, polynomial_determinant};
 pub use report::{LinearizationReport, SasReport};
@@ -48,6 +51,10 @@ pub use routh::{
 };
 pub use sas::{SasAnalysis, control_name, sas_compensator};
 pub use steps::StepSizes;
+pub use sweep::{
+    LOCUS_KINDS, MAX_SWEEP_POINTS, STEP_CHANGE_LIMIT, SpeedRange, SpeedRangeError, StepCheck,
+    Sweep, SweepPoint, kind_label, sweep,
+};
 pub use system::{Compensator, LinearSystem, RATE_SUFFIX, SystemError};
 
 use crate::aircraft::Model;

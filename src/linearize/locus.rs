@@ -1,0 +1,264 @@
+//! The root-locus picture of a speed sweep: the characteristic roots in the complex plane,
+//! one colour per kind of mode, the roots of one mode joined in speed order (where each speed
+//! has exactly one root of that kind) and an oscillatory mode's first and last speeds labelled. Two panels: every root, and the neighbourhood of the origin where
+//! the slow modes (phugoid, spiral) live and a fast roll subsidence would squeeze them into a
+//! corner. Only the upper half plane is drawn: the roots come in conjugate pairs.
+//!
+//! Drawn as SVG by plotters; a `.png` is that SVG rasterized with the embedded font, exactly
+//! as [`crate::plot`] does it (see there), so the picture is the same on every machine.
+
+use super::modes::ModeKind;
+use super::sweep::{LOCUS_KINDS, Sweep, kind_label};
+use crate::plot::{PlotError, PlotFormat, write_figure};
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use std::path::Path;
+
+const WIDTH_PX: u32 = 1400;
+const HEIGHT_PX: u32 = 640;
+const FONT: &str = "sans-serif";
+/// The zoomed panel shows roots with |re| and im up to this, 1/s and rad/s.
+const NEAR_ORIGIN: f64 = 1.5;
+
+/// A colour per kind of mode (Tableau 10, distinguishable in print and by most colour-blind
+/// readers).
+fn colour(kind: ModeKind) -> RGBColor {
+    const PALETTE: [(u8, u8, u8); 12] = [
+        (0x1f, 0x77, 0xb4),
+        (0xff, 0x7f, 0x0e),
+        (0x2c, 0xa0, 0x2c),
+        (0xd6, 0x27, 0x28),
+        (0x94, 0x67, 0xbd),
+        (0x8c, 0x56, 0x4b),
+        (0xe3, 0x77, 0xc2),
+        (0x7f, 0x7f, 0x7f),
+        (0x00, 0x00, 0x00),
+        (0xbc, 0xbd, 0x22),
+        (0x17, 0xbe, 0xcf),
+        (0xaa, 0xaa, 0xaa),
+    ];
+    let i = LOCUS_KINDS.iter().position(|k| *k == kind).unwrap_or(11);
+    let (r, g, b) = PALETTE[i];
+    RGBColor(r, g, b)
+}
+
+/// One root at one speed.
+#[derive(Debug, Clone, Copy)]
+struct Marker {
+    kind: ModeKind,
+    speed_index: usize,
+    speed_kt: f64,
+    re: f64,
+    im: f64,
+}
+
+fn markers(sweep: &Sweep) -> Vec<Marker> {
+    let mut out = Vec::new();
+    for (i, p) in sweep.points.iter().enumerate() {
+        for m in &p.modes {
+            if m.kind == ModeKind::Heading {
+                continue;
+            }
+            out.push(Marker {
+                kind: m.kind,
+                speed_index: i,
+                speed_kt: p.airspeed_kt,
+                re: m.real_per_s,
+                im: m.imag_rad_s,
+            });
+        }
+    }
+    out
+}
+
+/// The roots of one kind joined in speed order, where each speed has exactly one of it.
+fn tracks(markers: &[Marker], kind: ModeKind) -> Vec<Vec<Marker>> {
+    let of_kind: Vec<Marker> = markers.iter().copied().filter(|m| m.kind == kind).collect();
+    let mut out: Vec<Vec<Marker>> = Vec::new();
+    let mut current: Vec<Marker> = Vec::new();
+    let count = |i: usize| of_kind.iter().filter(|m| m.speed_index == i).count();
+    for m in &of_kind {
+        let single = count(m.speed_index) == 1;
+        let follows = current
+            .last()
+            .is_some_and(|l| l.speed_index + 1 == m.speed_index);
+        if single && follows {
+            current.push(*m);
+        } else {
+            if current.len() > 1 {
+                out.push(std::mem::take(&mut current));
+            }
+            current = if single { vec![*m] } else { Vec::new() };
+        }
+    }
+    if current.len() > 1 {
+        out.push(current);
+    }
+    out
+}
+
+/// Axis range around `values` with a margin, and always containing `must`.
+fn range(values: impl Iterator<Item = f64>, must: f64) -> (f64, f64) {
+    let (lo, hi) = values.fold((must, must), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let span = (hi - lo).max(1e-3);
+    (lo - 0.06 * span, hi + 0.06 * span)
+}
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+
+fn draw_panel(
+    area: &Area<'_>,
+    title: &str,
+    all: &[Marker],
+    window: Option<f64>,
+    legend: bool,
+) -> Result<(), String> {
+    let shown: Vec<Marker> = all
+        .iter()
+        .copied()
+        .filter(|m| window.is_none_or(|w| m.re.abs() <= w && m.im <= w))
+        .collect();
+    let (x0, x1) = range(shown.iter().map(|m| m.re), 0.0);
+    let (_, y1) = range(shown.iter().map(|m| m.im), 0.0);
+    let y1 = y1.max(0.1 * (x1 - x0));
+    let e = |e: DrawingAreaErrorKind<_>| e.to_string();
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, (FONT, 20.0).into_font())
+        .margin(16)
+        .x_label_area_size(46)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, 0.0..y1)
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc("real part, 1/s")
+        .y_desc("imaginary part, rad/s")
+        .max_light_lines(0)
+        .bold_line_style(RGBColor(0xdd, 0xdd, 0xdd).stroke_width(1))
+        .label_style((FONT, 14.0).into_font())
+        .axis_desc_style((FONT, 15.0).into_font())
+        .draw()
+        .map_err(e)?;
+    // The imaginary axis: the stability boundary.
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, 0.0), (0.0, y1)],
+            BLACK.stroke_width(1),
+        )))
+        .map_err(e)?;
+    let label = (FONT, 13.0)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Bottom));
+    for kind in LOCUS_KINDS {
+        let style = colour(kind);
+        let mut first = true;
+        for track in tracks(&shown, kind) {
+            let series = chart
+                .draw_series(std::iter::once(PathElement::new(
+                    track.iter().map(|m| (m.re, m.im)).collect::<Vec<_>>(),
+                    style.stroke_width(2),
+                )))
+                .map_err(e)?;
+            if legend && first {
+                series
+                    .label(kind_label(kind))
+                    .legend(move |(x, y)| Circle::new((x + 8, y), 5, style.filled()));
+                first = false;
+            }
+            // Real-root tracks lie on top of each other along the axis: only the oscillatory
+            // ones get their speeds written.
+            let ends = if track.iter().any(|m| m.im > 0.0) {
+                vec![track[0], track[track.len() - 1]]
+            } else {
+                Vec::new()
+            };
+            for end in ends {
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("{:.0} kt", end.speed_kt),
+                        (end.re, end.im),
+                        label.clone(),
+                    )))
+                    .map_err(e)?;
+            }
+        }
+        let points: Vec<Marker> = shown.iter().copied().filter(|m| m.kind == kind).collect();
+        if points.is_empty() {
+            continue;
+        }
+        let series = chart
+            .draw_series(
+                points
+                    .iter()
+                    .map(|m| Circle::new((m.re, m.im), 4, style.filled())),
+            )
+            .map_err(e)?;
+        if legend && first {
+            series
+                .label(kind_label(kind))
+                .legend(move |(x, y)| Circle::new((x + 8, y), 5, style.filled()));
+        }
+    }
+    if legend {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .label_font((FONT, 14.0).into_font())
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(e)?;
+    }
+    Ok(())
+}
+
+/// The SVG text of the picture.
+pub fn root_locus_svg(sweep: &Sweep) -> Result<String, String> {
+    let all = markers(sweep);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (WIDTH_PX, HEIGHT_PX)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let speeds = match (sweep.points.first(), sweep.points.last()) {
+            (Some(a), Some(b)) => format!("{:.0}–{:.0} kt", a.airspeed_kt, b.airspeed_kt),
+            _ => String::new(),
+        };
+        let title = format!(
+            "Root locus of {}{}, {speeds}",
+            sweep.aircraft,
+            if sweep.sas { ", SAS on" } else { "" }
+        );
+        let (top, body) = root.split_vertically(36);
+        top.draw_text(
+            &title,
+            &(FONT, 22.0)
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Left, VPos::Center)),
+            (20, 18),
+        )
+        .map_err(|e| e.to_string())?;
+        let (left, right) = body.split_horizontally(WIDTH_PX / 2);
+        draw_panel(&left, "all roots", &all, None, true)?;
+        draw_panel(
+            &right,
+            &format!("near the origin (|re|, im ≤ {NEAR_ORIGIN})"),
+            &all,
+            Some(NEAR_ORIGIN),
+            false,
+        )?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(svg)
+}
+
+/// Draws the root locus of `sweep` to `out` (`.svg` or `.png`).
+pub fn draw_root_locus(sweep: &Sweep, out: &Path) -> Result<(), PlotError> {
+    let format = PlotFormat::from_path(out)?;
+    let svg = root_locus_svg(sweep).map_err(|reason| PlotError::Draw {
+        path: out.to_path_buf(),
+        reason,
+    })?;
+    write_figure(out, format, svg, WIDTH_PX, HEIGHT_PX)
+}
