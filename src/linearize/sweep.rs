@@ -210,7 +210,7 @@ pub fn sweep(
 
 fn reason(e: &LinearizeError) -> String {
     match e {
-        LinearizeError::Trim(t) => format!("no trim: {t}"),
+        LinearizeError::Trim(t) => format!("trim: {t}"),
         other => other.to_string(),
     }
 }

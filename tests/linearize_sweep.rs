@@ -1,0 +1,262 @@
+//! Speed sweeps (`helidyn linearize <aircraft> --speed 0kt..160kt:20kt [--plot out.png|svg]`):
+//! the range syntax and its errors, a sweep that keeps going past speeds that do not trim,
+//! the root-locus table, JSON and picture, and bad input (no trim, a bad range) through the CLI
+//! and the library.
+
+use helidyn::aircraft::Model;
+use helidyn::dynamics::STANDARD_GRAVITY_M_S2 as G;
+use helidyn::linearize::{
+    LinearizeError, MAX_SWEEP_POINTS, SpeedRange, StepSizes, sweep, trim_and_linearize,
+};
+use helidyn::trim::{TrimCondition, TrimError};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// 1 kt = 1852/3600 m/s (the international nautical mile per hour, exact).
+const KT: f64 = 1852.0 / 3600.0;
+
+fn sample_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/aircraft/handbook-sample.toml")
+}
+
+/// The handbook sample with its collective stop at 7°: it trims at 40 and 80 kt (5.6°, 5.9°)
+/// but not in hover (7.5°) or at 120 kt and above (7.8°, 11.4°): the power bucket.
+fn narrow_collective_text() -> String {
+    let text = std::fs::read_to_string(sample_path()).unwrap();
+    let line = "collective = [\"-2 deg\", \"20 deg\"]";
+    assert!(text.contains(line), "handbook-sample.toml changed: update the anchor");
+    text.replacen(line, "collective = [\"-2 deg\", \"7 deg\"]", 1)
+}
+
+fn helidyn(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_helidyn"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn speed_ranges_parse_with_units_and_include_a_reached_end() {
+    let r = SpeedRange::parse("0kt..160kt:20kt").unwrap();
+    let v = r.speeds();
+    assert_eq!(v.len(), 9);
+    assert_eq!(v[0], 0.0);
+    assert!((v[8] - 160.0 * KT).abs() < 1e-12, "{}", v[8]);
+    assert!((v[1] - 20.0 * KT).abs() < 1e-12);
+    // Mixed units; an END that the steps do not reach exactly is not added.
+    let v = SpeedRange::parse("10 m/s .. 100ft/s : 2m/s").unwrap().speeds();
+    assert_eq!(v, vec![10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 22.0, 24.0, 26.0, 28.0, 30.0]);
+    // A step that lands on END after rounding (0.1 is not exact in binary) still includes it.
+    assert_eq!(SpeedRange::parse("0m/s..1m/s:0.1m/s").unwrap().speeds().len(), 11);
+    // One point.
+    assert_eq!(SpeedRange::parse("80kt..80kt:10kt").unwrap().speeds().len(), 1);
+    assert!(SpeedRange::is_range("0kt..1kt:1kt") && !SpeedRange::is_range("80kt"));
+}
+
+#[test]
+fn bad_speed_ranges_say_what_is_wrong() {
+    for (text, needle) in [
+        ("0kt..160kt", "no `:STEP`"),
+        ("160kt..0kt:20kt", "END is below START"),
+        ("0kt..160kt:0kt", "STEP must be positive"),
+        ("0kt..160kt:-20kt", "STEP must be positive"),
+        ("-20kt..160kt:20kt", "START must not be negative"),
+        ("0kt..160furlong:20kt", "END"),
+        ("0..160:20", "START"),
+        ("0kt..160kt:20deg", "STEP"),
+        ("0kt..1000kt:0.01kt", "at most"),
+    ] {
+        let e = SpeedRange::parse(text).unwrap_err().to_string();
+        assert!(
+            e.contains(needle) && e.contains(text) && e.contains("START..END:STEP"),
+            "{text}: {e}"
+        );
+    }
+    let e = SpeedRange::parse("0kt..1000kt:0.01kt").unwrap_err().to_string();
+    assert!(e.contains(&MAX_SWEEP_POINTS.to_string()), "{e}");
+}
+
+#[test]
+fn a_sweep_goes_on_past_speeds_that_do_not_trim() {
+    let model = Model::from_text(&sample_path(), narrow_collective_text()).unwrap();
+    let speeds: Vec<f64> = [0.0, 40.0, 80.0, 120.0].map(|v| v * KT).to_vec();
+    let s = sweep(
+        &model,
+        &TrimCondition::level(0.0, 0.0),
+        &speeds,
+        G,
+        &StepSizes::default(),
+        false,
+    );
+    assert_eq!(s.points.len(), 4);
+    assert_eq!(s.succeeded(), 2);
+    for (i, p) in s.points.iter().enumerate() {
+        let trims = i == 1 || i == 2;
+        assert_eq!(p.error.is_none(), trims, "{:?}", p.error);
+        if trims {
+            assert!(!p.modes.is_empty() && p.eigenvalues.len() == 9);
+            assert!(p.step_check.as_ref().unwrap().converged());
+        } else {
+            let e = p.error.as_ref().unwrap();
+            assert!(e.starts_with("trim: ") && e.contains("collective"), "{e}");
+            assert!(p.modes.is_empty());
+        }
+    }
+    // A sweep point is the linearization at its speed: the same roots as trimming and
+    // linearizing there directly.
+    let direct = trim_and_linearize(
+        &model,
+        &TrimCondition::level(80.0 * KT, 0.0),
+        G,
+        &StepSizes::default(),
+    )
+    .unwrap()
+    .analyse()
+    .unwrap();
+    let from_sweep = &s.points[2].eigenvalues;
+    for (a, b) in direct.coupled.roots.iter().zip(from_sweep) {
+        assert!((a.re - b[0]).abs() < 1e-12 && (a.im - b[1]).abs() < 1e-12);
+    }
+    // The library's single-speed error is the trim's, typed.
+    match trim_and_linearize(
+        &model,
+        &TrimCondition::level(0.0, 0.0),
+        G,
+        &StepSizes::default(),
+    ) {
+        Err(LinearizeError::Trim(TrimError::Saturated { control, .. })) => {
+            assert_eq!(control, "collective")
+        }
+        other => panic!("expected a collective saturation, got {other:?}"),
+    }
+    // The table: a header, a row per speed, the failing rows with their reason.
+    let table = s.to_string();
+    println!("{table}");
+    let lines: Vec<&str> = table.lines().collect();
+    assert!(lines[0].starts_with("Root locus of handbook sample"));
+    assert!(lines[1].contains("V kt") && lines[1].contains("Dutch roll"));
+    assert_eq!(lines.len(), 2 + 4);
+    assert!(lines[2].contains("trim: ") && lines[5].contains("trim: "));
+    assert!(lines[3].contains('±') && !lines[3].contains("NaN"));
+}
+
+#[test]
+fn cli_sweep_prints_a_table_json_and_a_picture() {
+    let (code, stdout, stderr) = helidyn(&[
+        "linearize",
+        "scenarios/aircraft/handbook-sample.toml",
+        "--speed",
+        "0kt..160kt:20kt",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let rows: Vec<&str> = stdout
+        .lines()
+        .filter(|l| l.trim_start().chars().next().is_some_and(|c| c.is_ascii_digit()))
+        .collect();
+    assert_eq!(rows.len(), 9, "{stdout}");
+    assert!(rows[8].trim_start().starts_with("160.0"), "{}", rows[8]);
+    let (code, stdout, stderr) = helidyn(&[
+        "linearize",
+        "scenarios/aircraft/handbook-sample.toml",
+        "--speed",
+        "40kt..80kt:20kt",
+        "--sas",
+        "on",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(v["sas"], true);
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 3);
+    assert!((points[2]["airspeed_kt"].as_f64().unwrap() - 80.0).abs() < 1e-9);
+    // The two SAS lag states are in the swept system.
+    assert_eq!(points[0]["eigenvalues"].as_array().unwrap().len(), 11);
+    assert!(points[0]["modes"][0]["name"].is_string());
+
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("locus.svg");
+    let png = dir.path().join("locus.png");
+    for out in [&svg, &png] {
+        let (code, _, stderr) = helidyn(&[
+            "linearize",
+            "scenarios/aircraft/handbook-sample.toml",
+            "--speed",
+            "0kt..160kt:40kt",
+            "--plot",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{stderr}");
+    }
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") && text.contains("Root locus of handbook sample"));
+    assert!(text.contains("Dutch roll") && text.contains("real part, 1/s"));
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&png).unwrap()));
+    let info = decoder.read_info().unwrap();
+    assert_eq!((info.info().width, info.info().height), (1400, 640));
+}
+
+#[test]
+fn cli_bad_input_exits_non_zero_with_the_reason() {
+    // A bad range: exit 2, naming the option, before any trim.
+    let (code, stdout, stderr) = helidyn(&[
+        "linearize",
+        "scenarios/aircraft/handbook-sample.toml",
+        "--speed",
+        "160kt..0kt:20kt",
+    ]);
+    assert_eq!(code, 2);
+    assert!(stdout.is_empty());
+    assert!(
+        stderr.contains("--speed") && stderr.contains("END is below START"),
+        "{stderr}"
+    );
+    // A plot format that does not exist: exit 2 before any work.
+    let (code, _, stderr) = helidyn(&[
+        "linearize",
+        "scenarios/aircraft/handbook-sample.toml",
+        "--speed",
+        "80kt",
+        "--plot",
+        "locus.jpg",
+    ]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("locus.jpg") && stderr.contains(".svg or .png"), "{stderr}");
+    // --check-steps is for one speed.
+    let (code, _, stderr) = helidyn(&[
+        "linearize",
+        "scenarios/aircraft/handbook-sample.toml",
+        "--speed",
+        "0kt..40kt:20kt",
+        "--check-steps",
+    ]);
+    assert_eq!(code, 2, "{stderr}");
+
+    // A condition that does not trim: the trim's error, exit 1, no matrices at all.
+    let dir = tempfile::tempdir().unwrap();
+    let aircraft = dir.path().join("narrow.toml");
+    std::fs::write(&aircraft, narrow_collective_text()).unwrap();
+    let path = aircraft.to_str().unwrap();
+    let (code, stdout, stderr) = helidyn(&["linearize", path, "--speed", "0kt", "--json"]);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(stdout.is_empty(), "{stdout}");
+    assert!(
+        stderr.contains("narrow.toml") && stderr.contains("collective") && !stderr.contains("NaN"),
+        "{stderr}"
+    );
+    // A sweep in which some speeds trim: exit 0, the others say why.
+    let (code, stdout, _) = helidyn(&["linearize", path, "--speed", "0kt..120kt:40kt"]);
+    assert_eq!(code, 0);
+    assert_eq!(stdout.matches("trim: ").count(), 2, "{stdout}");
+    // A sweep in which none does: every row says why, and the exit code is 1.
+    let (code, stdout, stderr) = helidyn(&["linearize", path, "--speed", "120kt..160kt:20kt"]);
+    assert_eq!(code, 1);
+    assert_eq!(stdout.matches("trim: ").count(), 3, "{stdout}");
+    assert!(stderr.contains("no speed of the sweep trimmed"), "{stderr}");
+}
