@@ -75,6 +75,13 @@ enum Command {
         /// relative change of a derivative.
         #[arg(long)]
         check_steps: bool,
+        /// `on`: also close the aircraft's [sas] channels and report the augmented system.
+        #[arg(long, value_enum, default_value = "off")]
+        sas: OnOff,
+        /// Draw the roots in the complex plane (a root locus for a speed sweep), `.png` or
+        /// `.svg`.
+        #[arg(long)]
+        plot: Option<PathBuf>,
     },
     /// Fly every case of a sweep file in parallel, one summary CSV row per case; finished
     /// cases in an existing output are skipped. `helidyn sweep merge` joins shard outputs.
@@ -112,10 +119,18 @@ enum SweepCommand {
     },
 }
 
+/// A switch on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum OnOff {
+    On,
+    Off,
+}
+
 /// A flight condition on the command line; every value takes a unit (`160kt`, `4000ft`).
 #[derive(Debug, clap::Args)]
 pub struct ConditionArgs {
-    /// True airspeed, e.g. `160kt`, `207ft/s`.
+    /// True airspeed, e.g. `160kt`, `207ft/s`; for `linearize` also a sweep START..END:STEP,
+    /// e.g. `0kt..160kt:20kt`.
     #[arg(long)]
     speed: String,
     /// Pressure altitude.
@@ -145,6 +160,12 @@ fn quantity(option: &str, text: &str, kind: QuantityKind) -> Result<f64, CliErro
 
 impl ConditionArgs {
     pub fn condition(&self) -> Result<TrimCondition, CliError> {
+        let speed = quantity("speed", &self.speed, QuantityKind::VELOCITY)?;
+        self.condition_at(speed)
+    }
+
+    /// The condition with the airspeed given (for a sweep, whose `--speed` is a range).
+    pub fn condition_at(&self, airspeed_m_s: f64) -> Result<TrimCondition, CliError> {
         let temperature = match (&self.temperature, &self.isa_offset) {
             (Some(t), _) => TemperatureSpec::Absolute(Temperature::from_si(quantity(
                 "temperature",
@@ -159,7 +180,7 @@ impl ConditionArgs {
             (None, None) => TemperatureSpec::Standard,
         };
         Ok(TrimCondition {
-            airspeed_m_s: quantity("speed", &self.speed, QuantityKind::VELOCITY)?,
+            airspeed_m_s,
             pressure_altitude_m: quantity("altitude", &self.altitude, QuantityKind::LENGTH)?,
             temperature,
             climb_rate_m_s: quantity("climb", &self.climb, QuantityKind::VELOCITY)?,
@@ -217,7 +238,16 @@ pub fn main() -> ExitCode {
             condition,
             json,
             check_steps,
-        }) => linearize(&aircraft, &condition, json, check_steps),
+            sas,
+            plot,
+        }) => linearize(
+            &aircraft,
+            &condition,
+            json,
+            check_steps,
+            sas == OnOff::On,
+            plot.as_deref(),
+        ),
         Some(Command::Sweep(args)) => sweep(args),
     };
     match result {
@@ -330,10 +360,14 @@ fn linearize(
     args: &ConditionArgs,
     json: bool,
     check_steps: bool,
+    sas: bool,
+    plot: Option<&Path>,
 ) -> Result<(), CliError> {
-    use crate::linearize::{LinearizationReport, StepSizes, linearize, step_convergence};
+    use crate::linearize::{
+        LinearizationReport, SasReport, SpeedRange, StepSizes, draw_root_locus, linearize,
+        step_convergence, sweep,
+    };
     let model = Model::load(aircraft)?;
-    let condition = args.condition()?;
     let failed = |e: &dyn std::fmt::Display| {
         CliError::Other(format!(
             "{}: linearize at {}: {e}",
@@ -341,12 +375,72 @@ fn linearize(
             args.speed
         ))
     };
+    if sas && model.sas.channels().is_empty() {
+        return Err(CliError::Usage(format!(
+            "--sas on: {} has no [sas] channels",
+            aircraft.display()
+        )));
+    }
+    if let Some(out) = plot {
+        crate::plot::PlotFormat::from_path(out).map_err(|e| CliError::Usage(e.to_string()))?;
+    }
+    let range = SpeedRange::is_range(&args.speed)
+        .then(|| SpeedRange::parse(&args.speed))
+        .transpose()
+        .map_err(|e| CliError::Usage(format!("--speed: {e}")))?;
+    let steps = StepSizes::default();
+    let speeds = match range {
+        Some(r) => r.speeds(),
+        None => vec![quantity("speed", &args.speed, QuantityKind::VELOCITY)?],
+    };
+    let condition = args.condition_at(speeds[0])?;
+    let draw = |result: &crate::linearize::Sweep| -> Result<(), CliError> {
+        if let Some(out) = plot {
+            draw_root_locus(result, out).map_err(|e| CliError::Other(e.to_string()))?;
+            eprintln!("roots -> {}", out.display());
+        }
+        Ok(())
+    };
+    if range.is_some() {
+        if check_steps {
+            return Err(CliError::Usage(
+                "--check-steps applies to one speed, not a sweep".into(),
+            ));
+        }
+        let result = sweep(
+            &model,
+            &condition,
+            &speeds,
+            STANDARD_GRAVITY_M_S2,
+            &steps,
+            sas,
+        );
+        if json {
+            let text = serde_json::to_string_pretty(&result)
+                .map_err(|e| CliError::Other(e.to_string()))?;
+            print_stdout(format_args!("{text}\n"));
+        } else {
+            print_stdout(format_args!("{result}"));
+        }
+        draw(&result)?;
+        return if result.succeeded() == 0 {
+            Err(CliError::Other(format!(
+                "{}: no speed of the sweep trimmed",
+                aircraft.display()
+            )))
+        } else {
+            Ok(())
+        };
+    }
     let point =
         crate::trim::trim(&model, &condition, STANDARD_GRAVITY_M_S2).map_err(|e| failed(&e))?;
-    let steps = StepSizes::default();
     let lin = linearize(&model, &point, STANDARD_GRAVITY_M_S2, &steps).map_err(|e| failed(&e))?;
     let analysis = lin.analyse().map_err(|e| failed(&e))?;
-    let report = LinearizationReport::new(&model, &lin, &analysis);
+    let mut report = LinearizationReport::new(&model, &lin, &analysis);
+    if sas {
+        let closed = lin.analyse_with_sas(&model.sas).map_err(|e| failed(&e))?;
+        report.sas = Some(SasReport::new(&closed));
+    }
     if json {
         let text =
             serde_json::to_string_pretty(&report).map_err(|e| CliError::Other(e.to_string()))?;
@@ -361,6 +455,16 @@ fn linearize(
             "halving every step changes the derivatives by at most {:.3e} (relative, {name})",
             change
         );
+    }
+    if plot.is_some() {
+        draw(&sweep(
+            &model,
+            &condition,
+            &speeds,
+            STANDARD_GRAVITY_M_S2,
+            &steps,
+            sas,
+        ))?;
     }
     Ok(())
 }

@@ -28,25 +28,34 @@ mod derivatives;
 mod eigen;
 mod handbook;
 mod jacobian;
+mod locus;
 mod modes;
 mod polynomial;
 mod report;
 mod routh;
+mod sas;
 mod steps;
+mod sweep;
 mod system;
 
 pub use derivatives::{Derivative, Derivatives};
 pub use eigen::{EigenError, characteristic_polynomial, eigenvalues, eigenvector};
 pub use handbook::HandbookLongitudinal;
 pub use jacobian::{CONTROLS, RIGID_STATES};
+pub use locus::{draw_root_locus, root_locus_svg};
 pub use modes::{Mode, ModeKind, ZERO_ROOT_FRACTION, is_zero_root, name_modes};
 pub use polynomial::{Polynomial, polynomial_determinant};
-pub use report::LinearizationReport;
+pub use report::{LinearizationReport, SasReport};
 pub use routh::{
     Discriminant, RouthCriteria, routh_criteria, routh_first_column, unstable_root_count,
 };
+pub use sas::{SasAnalysis, control_name, sas_compensator};
 pub use steps::StepSizes;
-pub use system::{Compensator, LinearSystem, SystemError};
+pub use sweep::{
+    LOCUS_KINDS, MAX_SWEEP_POINTS, STEP_CHANGE_LIMIT, SpeedRange, SpeedRangeError, StepCheck,
+    Sweep, SweepPoint, kind_label, sweep,
+};
+pub use system::{Compensator, LinearSystem, RATE_SUFFIX, SystemError};
 
 use crate::aircraft::Model;
 use crate::dynamics::MassProperties;
@@ -104,6 +113,8 @@ pub enum LinearizeError {
         variable: String,
     },
     System(SystemError),
+    /// The SAS-on system was asked for an aircraft without `[sas]` channels.
+    NoSas,
 }
 
 impl fmt::Display for LinearizeError {
@@ -133,6 +144,10 @@ impl fmt::Display for LinearizeError {
                 "the model's loads are not finite when {variable} is perturbed"
             ),
             LinearizeError::System(e) => write!(f, "{e}"),
+            LinearizeError::NoSas => write!(
+                f,
+                "the aircraft has no [sas] channels to close (--sas on needs at least one)"
+            ),
         }
     }
 }
