@@ -107,6 +107,10 @@ pub struct SweepArgs {
     /// Worker threads (default: one per core).
     #[arg(long)]
     threads: Option<usize>,
+    /// Also draw vibration per harmonic against the first numeric parameter (RTVIB Figure 2
+    /// style) beside the CSV (<output>.png).
+    #[arg(long)]
+    plot: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -536,6 +540,12 @@ fn sweep(args: SweepArgs) -> Result<(), CliError> {
     let started = Instant::now();
     let summary = run_sweep(&plan, &options).map_err(CliError::Other)?;
     let wall_s = started.elapsed().as_secs_f64();
+    if args.plot {
+        let figure = output.with_extension("png");
+        crate::sweep::plot_summary(&output, &figure, plan.parameters.len())
+            .map_err(CliError::Other)?;
+        eprintln!("vibration figure -> {}", figure.display());
+    }
     print_stdout(format_args!(
         "{} cases ({} in this shard): ran {} ({} failed), skipped {} already done, {:.1} s wall, {:.2} cases/s -> {}\n",
         summary.cases,

@@ -24,7 +24,10 @@ fn sample_path() -> PathBuf {
 fn narrow_collective_text() -> String {
     let text = std::fs::read_to_string(sample_path()).unwrap();
     let line = "collective = [\"-2 deg\", \"20 deg\"]";
-    assert!(text.contains(line), "handbook-sample.toml changed: update the anchor");
+    assert!(
+        text.contains(line),
+        "handbook-sample.toml changed: update the anchor"
+    );
     text.replacen(line, "collective = [\"-2 deg\", \"7 deg\"]", 1)
 }
 
@@ -50,12 +53,28 @@ fn speed_ranges_parse_with_units_and_include_a_reached_end() {
     assert!((v[8] - 160.0 * KT).abs() < 1e-12, "{}", v[8]);
     assert!((v[1] - 20.0 * KT).abs() < 1e-12);
     // Mixed units; an END that the steps do not reach exactly is not added.
-    let v = SpeedRange::parse("10 m/s .. 100ft/s : 2m/s").unwrap().speeds();
-    assert_eq!(v, vec![10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 22.0, 24.0, 26.0, 28.0, 30.0]);
+    let v = SpeedRange::parse("10 m/s .. 100ft/s : 2m/s")
+        .unwrap()
+        .speeds();
+    assert_eq!(
+        v,
+        vec![
+            10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 22.0, 24.0, 26.0, 28.0, 30.0
+        ]
+    );
     // A step that lands on END after rounding (0.1 is not exact in binary) still includes it.
-    assert_eq!(SpeedRange::parse("0m/s..1m/s:0.1m/s").unwrap().speeds().len(), 11);
+    assert_eq!(
+        SpeedRange::parse("0m/s..1m/s:0.1m/s")
+            .unwrap()
+            .speeds()
+            .len(),
+        11
+    );
     // One point.
-    assert_eq!(SpeedRange::parse("80kt..80kt:10kt").unwrap().speeds().len(), 1);
+    assert_eq!(
+        SpeedRange::parse("80kt..80kt:10kt").unwrap().speeds().len(),
+        1
+    );
     assert!(SpeedRange::is_range("0kt..1kt:1kt") && !SpeedRange::is_range("80kt"));
 }
 
@@ -78,7 +97,9 @@ fn bad_speed_ranges_say_what_is_wrong() {
             "{text}: {e}"
         );
     }
-    let e = SpeedRange::parse("0kt..1000kt:0.01kt").unwrap_err().to_string();
+    let e = SpeedRange::parse("0kt..1000kt:0.01kt")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains(&MAX_SWEEP_POINTS.to_string()), "{e}");
 }
 
@@ -157,7 +178,12 @@ fn cli_sweep_prints_a_table_json_and_a_picture() {
     assert_eq!(code, 0, "{stderr}");
     let rows: Vec<&str> = stdout
         .lines()
-        .filter(|l| l.trim_start().chars().next().is_some_and(|c| c.is_ascii_digit()))
+        .filter(|l| {
+            l.trim_start()
+                .chars()
+                .next()
+                .is_some_and(|c| c.is_ascii_digit())
+        })
         .collect();
     assert_eq!(rows.len(), 9, "{stdout}");
     assert!(rows[8].trim_start().starts_with("160.0"), "{}", rows[8]);
@@ -227,7 +253,10 @@ fn cli_bad_input_exits_non_zero_with_the_reason() {
         "locus.jpg",
     ]);
     assert_eq!(code, 2);
-    assert!(stderr.contains("locus.jpg") && stderr.contains(".svg or .png"), "{stderr}");
+    assert!(
+        stderr.contains("locus.jpg") && stderr.contains(".svg or .png"),
+        "{stderr}"
+    );
     // --check-steps is for one speed.
     let (code, _, stderr) = helidyn(&[
         "linearize",

@@ -34,9 +34,11 @@
 //! case order when the plan is made, so every shard draws the same values.
 
 mod case;
+mod figure;
 mod plan;
 mod table;
 
 pub use case::{CaseRow, HARMONICS, VIBRATION_AXES, run_case};
+pub use figure::plot_summary;
 pub use plan::{Case, KeyPath, Parameter, SweepPlan, Target};
 pub use table::{SweepOptions, SweepSummary, columns, merge, run_sweep};

@@ -1,0 +1,132 @@
+//! `helidyn sweep --plot`: the resultant cockpit vibration per harmonic against the first
+//! swept parameter, the layout of RTVIB's Figure 2 (seed 001: 1/rev to 5/rev vibration, g,
+//! against tip loss). Cases that differ in the other parameters are drawn as separate lines.
+
+use crate::plot::{PlotFormat, write_figure};
+use plotters::prelude::*;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// Harmonics drawn: RTVIB's Figure 2 shows 1/rev to 5/rev.
+const DRAWN_HARMONICS: std::ops::RangeInclusive<usize> = 1..=5;
+const WIDTH_PX: u32 = 1000;
+const HEIGHT_PX: u32 = 640;
+
+/// The leading number of a cell (`0.48`, `160 kt` → 160).
+fn leading_number(cell: &str) -> Option<f64> {
+    cell.split_whitespace().next()?.parse().ok()
+}
+
+/// Reads `csv` (a sweep summary) and draws `out` (`.png` or `.svg`). Returns the number of
+/// lines drawn.
+pub fn plot_summary(csv: &Path, out: &Path, parameter_count: usize) -> Result<usize, String> {
+    let format = PlotFormat::from_path(out).map_err(|e| e.to_string())?;
+    let mut reader = csv::Reader::from_path(csv).map_err(|e| format!("{}: {e}", csv.display()))?;
+    let header: Vec<String> = reader
+        .headers()
+        .map_err(|e| format!("{}: {e}", csv.display()))?
+        .iter()
+        .map(String::from)
+        .collect();
+    let column = |name: &str| header.iter().position(|h| h == name);
+    let parameters = &header[2..2 + parameter_count];
+    let rows: Vec<Vec<String>> = reader
+        .records()
+        .filter_map(Result::ok)
+        .map(|r| r.iter().map(String::from).collect::<Vec<_>>())
+        .filter(|r| r.get(1).map(String::as_str) == Some("ok"))
+        .collect();
+    // x: the first parameter that is a number in every finished case.
+    let x = (0..parameter_count)
+        .find(|&i| !rows.is_empty() && rows.iter().all(|r| leading_number(&r[2 + i]).is_some()))
+        .ok_or_else(|| format!("{}: no numeric parameter to plot against", csv.display()))?;
+    // (other parameters' values, harmonic) → points
+    let mut lines: BTreeMap<(String, usize), Vec<(f64, f64)>> = BTreeMap::new();
+    for n in DRAWN_HARMONICS {
+        let Some(y) = column(&format!("vib_{n}p_res_g")) else {
+            continue;
+        };
+        for r in &rows {
+            let Ok(g) = r[y].parse::<f64>() else { continue };
+            let others: Vec<String> = (0..parameter_count)
+                .filter(|&i| i != x)
+                .map(|i| format!("{} {}", parameters[i], r[2 + i]))
+                .collect();
+            let x_value = leading_number(&r[2 + x]).unwrap_or(f64::NAN);
+            lines
+                .entry((others.join(", "), n))
+                .or_default()
+                .push((x_value, g));
+        }
+    }
+    if lines.is_empty() {
+        return Err(format!(
+            "{}: no vibration in the table (the cases log no cockpit vibration)",
+            csv.display()
+        ));
+    }
+    for points in lines.values_mut() {
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    }
+    let all = lines.values().flatten();
+    let (x_lo, x_hi) = all.clone().fold((f64::MAX, f64::MIN), |(lo, hi), p| {
+        (lo.min(p.0), hi.max(p.0))
+    });
+    let y_hi = all.fold(0.0_f64, |hi, p| hi.max(p.1));
+    let x_pad = ((x_hi - x_lo) * 0.03).max(1e-6);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (WIDTH_PX, HEIGHT_PX)).into_drawing_area();
+        let fail = |e: &dyn std::fmt::Display| e.to_string();
+        root.fill(&WHITE).map_err(|e| fail(&e))?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                "cockpit vibration per harmonic (resultant)",
+                ("sans-serif", 22),
+            )
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(64)
+            .build_cartesian_2d(x_lo - x_pad..x_hi + x_pad, 0.0..(y_hi * 1.08).max(1e-3))
+            .map_err(|e| fail(&e))?;
+        chart
+            .configure_mesh()
+            .x_desc(parameters[x].as_str())
+            .y_desc("vibration, g")
+            .label_style(("sans-serif", 15))
+            .draw()
+            .map_err(|e| fail(&e))?;
+        for (i, ((others, n), points)) in lines.iter().enumerate() {
+            let colour = Palette99::pick(i).to_rgba();
+            let label = if others.is_empty() {
+                format!("{n}/rev")
+            } else {
+                format!("{n}/rev, {others}")
+            };
+            chart
+                .draw_series(LineSeries::new(
+                    points.iter().copied(),
+                    colour.stroke_width(2),
+                ))
+                .map_err(|e| fail(&e))?
+                .label(label)
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 18, y)], colour.stroke_width(2))
+                });
+            chart
+                .draw_series(points.iter().map(|&p| Circle::new(p, 3, colour.filled())))
+                .map_err(|e| fail(&e))?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(|e| fail(&e))?;
+        root.present().map_err(|e| fail(&e))?;
+    }
+    write_figure(out, format, svg, WIDTH_PX, HEIGHT_PX).map_err(|e| e.to_string())?;
+    Ok(lines.len())
+}
