@@ -2,7 +2,7 @@
 //!
 //! There is no `protoc` on the build machines, so the schemas are parsed by protox (a pure-Rust
 //! protobuf compiler) into a `FileDescriptorSet`, and prost-build generates Rust types from that
-//! set. The same set, including the imported `google/protobuf/timestamp.proto`, is written to
+//! set. The same set, including the imported `google/protobuf/timestamp.proto` and `duration.proto`, is written to
 //! `$OUT_DIR/helidyn_descriptors.bin` without source info (comments), to be embedded in the
 //! binary: each MCAP schema record must carry a binary `FileDescriptorSet` that holds the
 //! message's file and all its imports (MCAP spec, "Well-known schema encodings: protobuf"), so
@@ -19,6 +19,21 @@ const PROTO_FILES: &[&str] = &[
     "foxglove/Quaternion.proto",
     "foxglove/FrameTransform.proto",
     "foxglove/Log.proto",
+    "foxglove/Color.proto",
+    "foxglove/Point3.proto",
+    "foxglove/Pose.proto",
+    "foxglove/KeyValuePair.proto",
+    "foxglove/ArrowPrimitive.proto",
+    "foxglove/CubePrimitive.proto",
+    "foxglove/SpherePrimitive.proto",
+    "foxglove/CylinderPrimitive.proto",
+    "foxglove/LinePrimitive.proto",
+    "foxglove/TriangleListPrimitive.proto",
+    "foxglove/TextPrimitive.proto",
+    "foxglove/ModelPrimitive.proto",
+    "foxglove/SceneEntity.proto",
+    "foxglove/SceneEntityDeletion.proto",
+    "foxglove/SceneUpdate.proto",
 ];
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -8,7 +8,7 @@
 
 use crate::atmosphere::AirState;
 use crate::dynamics::RigidBodyState;
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 /// Force and moment about the c.g., both in body axes (x forward, y right, z down).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -164,6 +164,53 @@ pub trait Component: Send + Sync + std::fmt::Debug {
     ) -> (Wrench, Option<RotorWake>) {
         (self.loads(input, telemetry), None)
     }
+    /// Where the component is and how big, for the 3D scene of a log ([`crate::scene`]);
+    /// `None` (the default) for a component that is not drawn.
+    fn outline(&self) -> Option<Outline> {
+        None
+    }
+}
+
+/// What the 3D scene draws of a component: plain geometry in body axes relative to the c.g., m.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outline {
+    /// A rotor: its hub frame and blades (flapping and azimuth come from its telemetry).
+    Rotor(RotorOutline),
+    /// A flat lifting surface (wing, tail plane, fin) centred on its aerodynamic centre.
+    Surface {
+        centre_body_m: Vector3<f64>,
+        span_m: f64,
+        chord_m: f64,
+        /// Span along body z (a fin) instead of body y.
+        vertical: bool,
+    },
+}
+
+/// A rotor's hub and blades as built.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RotorOutline {
+    /// Hub centre, body axes relative to the c.g., m.
+    pub hub_body_m: Vector3<f64>,
+    /// Rows are the hub-frame axes in body axes (v_hub = C v_body): x in the disc plane toward
+    /// the nose, z along the shaft away from the thrust, y = z × x.
+    pub body_to_hub: Matrix3<f64>,
+    /// Turns clockwise seen from the side the thrust points to.
+    pub clockwise: bool,
+    /// In the order they follow each other in the direction of rotation.
+    pub blades: Vec<BladeOutline>,
+}
+
+/// One blade's planform as built.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BladeOutline {
+    /// Tip radius from the shaft, m.
+    pub radius_m: f64,
+    /// Flap hinge from the shaft, m.
+    pub hinge_offset_m: f64,
+    pub chord_m: f64,
+    /// The blade's data differ from those of the rotor's other blades (a per-blade override:
+    /// damage, a mis-rigged pitch, a different mass).
+    pub differs: bool,
 }
 
 /// A constant force and moment in body axes. Used for tests and as a simple trim ballast.

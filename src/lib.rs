@@ -13,8 +13,8 @@
 //! 3. propagation: [`dynamics`] (6-DOF equations, rapier and RK4 integrators); analysis about
 //!    an equilibrium: [`trim`], then [`linearize`] (A, B, derivatives, roots, modes);
 //! 4. the executive [`sim`], which calls the stages in a fixed order each step;
-//! 5. output: [`record`] (run → log messages), [`log`] (MCAP writer and reader), [`plot`]
-//!    (time-history figures from a log).
+//! 5. output: [`record`] (run → log messages), [`scene`] (the 3D scene in the log), [`log`]
+//!    (MCAP writer and reader), [`plot`] (time-history figures from a log), [`export`] (CSV).
 //!
 //! The command-line front end is in [`cli`].
 
@@ -35,6 +35,7 @@ pub mod record;
 pub mod rotor;
 pub mod sas;
 pub mod scenario;
+pub mod scene;
 pub mod sim;
 pub mod trim;
 pub mod turbulence;

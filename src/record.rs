@@ -3,7 +3,10 @@
 //! Channels: `/state` (`helidyn.State`), `/derived` (`helidyn.Derived`), `/controls`
 //! (`helidyn.Controls`), `/tf` (`foxglove.FrameTransform`, world → body), `/events`
 //! (`foxglove.Log`: run start, end, divergence) and one `/components/<name>` channel per force
-//! component carrying its telemetry fields.
+//! component carrying its telemetry fields; the 3D scene of [`crate::scene`] on `/scene` and
+//! `/scene/trail` (`foxglove.SceneUpdate`) with the rotor hub frames on `/tf/<frame>` and the
+//! `enu` frame on `/tf/enu` (`foxglove.FrameTransform`), at the scenario's scene rate.
+//! `docs/channels.md` lists every topic and field.
 
 use crate::inputs::Actuators;
 use crate::log::proto::foxglove::{self, log::Level};
@@ -12,6 +15,7 @@ use crate::log::{
     Channel, DynamicChannel, LogError, LogWriter, RunMetadata, sim_time_ns, timestamp,
 };
 use crate::scenario::Scenario;
+use crate::scene::{self, Scene};
 use crate::sim::{self, RunError, RunStats, StepRecord};
 use crate::turbulence::WindModel;
 use crate::units::{G0_M_S2, KT_M_S};
@@ -34,6 +38,60 @@ struct RunChannels {
     sas: Option<DynamicChannel>,
     actuators: DynamicChannel,
     wind: DynamicChannel,
+    scene: SceneChannels,
+}
+
+/// The 3D scene's channels and state.
+struct SceneChannels {
+    scene: Scene,
+    aircraft: Channel<foxglove::SceneUpdate>,
+    trail: Channel<foxglove::SceneUpdate>,
+    enu: Channel<foxglove::FrameTransform>,
+    /// One per [`Scene::frames`] entry.
+    hubs: Vec<Channel<foxglove::FrameTransform>>,
+    rate_hz: f64,
+    /// Index of the last frame drawn, `floor(t · rate)`.
+    last_frame: Option<u64>,
+}
+
+impl SceneChannels {
+    fn open(log: &mut LogWriter, scenario: &Scenario) -> Result<Self, LogError> {
+        let scene = Scene::new(&scenario.model);
+        let hubs = scene
+            .frames()
+            .iter()
+            .map(|f| log.add_channel(&f.topic))
+            .collect::<Result<_, _>>()?;
+        Ok(Self {
+            aircraft: log.add_channel(scene::SCENE_TOPIC)?,
+            trail: log.add_channel(scene::TRAIL_TOPIC)?,
+            enu: log.add_channel(scene::ENU_TOPIC)?,
+            hubs,
+            scene,
+            rate_hz: scenario.scene_rate_hz,
+            last_frame: None,
+        })
+    }
+
+    /// Draws the scene if a frame is due at this record: the first record at or after each
+    /// k / rate, at most one frame per record.
+    fn write(&mut self, log: &mut LogWriter, t: u64, r: &StepRecord) -> Result<(), LogError> {
+        // A microsecond of slack, as record times are multiples of a binary-inexact dt.
+        let frame = ((r.time_s + 1e-6) * self.rate_hz).floor() as u64;
+        if self.last_frame.is_some_and(|last| frame <= last) {
+            return Ok(());
+        }
+        self.last_frame = Some(frame);
+        log.write(self.enu, t, &scene::enu_to_world_transform(t))?;
+        for (channel, hub) in self.hubs.iter().zip(self.scene.frames()) {
+            log.write(*channel, t, &hub.transform(t))?;
+        }
+        log.write(self.aircraft, t, &self.scene.aircraft(t, r.telemetry))?;
+        if let Some(trail) = self.scene.trail(t, r.time_s, r.state.position_ned_m) {
+            log.write(self.trail, t, &trail)?;
+        }
+        Ok(())
+    }
 }
 
 /// A runtime channel of named values; protobuf field names cannot hold dots.
@@ -144,7 +202,9 @@ fn open(scenario: &Scenario, path: &Path) -> Result<(LogWriter, RunChannels), Lo
         &WindModel::telemetry_fields(),
     )?
     .expect("the wind always reports");
+    let scene = SceneChannels::open(&mut log, scenario)?;
     let channels = RunChannels {
+        scene,
         pilot_demand: log.add_channel("/pilot_demand")?,
         sas,
         actuators,
@@ -183,7 +243,7 @@ fn event(
 }
 
 /// The messages of one recorded instant.
-fn write_record(log: &mut LogWriter, ch: &RunChannels, r: &StepRecord) -> Result<(), LogError> {
+fn write_record(log: &mut LogWriter, ch: &mut RunChannels, r: &StepRecord) -> Result<(), LogError> {
     let t = sim_time_ns(r.time_s);
     let s = r.state;
     let q = s.attitude.quaternion();
@@ -269,7 +329,7 @@ fn write_record(log: &mut LogWriter, ch: &RunChannels, r: &StepRecord) -> Result
             log.write_values(*channel, t, values)?;
         }
     }
-    Ok(())
+    ch.scene.write(log, t, r)
 }
 
 /// Flies `scenario`, logging to `path`. The log is finished on every path out, including
@@ -284,7 +344,7 @@ pub fn record_run(
         simulated_s: 0.0,
     };
     let sink_error = |e: LogError| RunError::Sink(e.to_string());
-    let (mut log, channels) =
+    let (mut log, mut channels) =
         open(scenario, path).map_err(|e| (no_steps.clone(), sink_error(e)))?;
     let start = format!(
         "run started: {} on {}, dt {} s",
@@ -292,7 +352,7 @@ pub fn record_run(
     );
     event(&mut log, channels.events, 0.0, Level::Info, start)
         .map_err(|e| (no_steps.clone(), sink_error(e)))?;
-    let mut sink = |r: &StepRecord| write_record(&mut log, &channels, r).map_err(sink_error);
+    let mut sink = |r: &StepRecord| write_record(&mut log, &mut channels, r).map_err(sink_error);
     let outcome = sim::run(scenario, &mut sink, progress);
     let closing = match &outcome {
         Ok(stats) => event(

@@ -163,7 +163,14 @@ pub struct LogSpec {
     pub path: Option<PathBuf>,
     /// Logging rate; default every step.
     pub rate: Option<Frequency>,
+    /// Rate of the 3D scene (`/scene`, [`crate::scene`]); default
+    /// [`DEFAULT_SCENE_RATE_HZ`]. Drawn at most once per log record.
+    pub scene_rate: Option<Frequency>,
 }
+
+/// Default rate of the 3D scene: smooth replay, and at 30 frames per second a blade of a
+/// 4.3-Hz main rotor (UH-60A, 27 rad/s) moves 52° between frames.
+pub const DEFAULT_SCENE_RATE_HZ: f64 = 30.0;
 
 /// A validated scenario with its aircraft loaded.
 #[derive(Debug)]
@@ -185,6 +192,8 @@ pub struct Scenario {
     pub log_path: PathBuf,
     /// Log every n-th step.
     pub log_every_steps: u64,
+    /// Frames per second of the 3D scene in the log.
+    pub scene_rate_hz: f64,
     pub inputs: InputSchedule,
     pub events: EventSet,
     pub wind: WindModel,
@@ -245,6 +254,19 @@ impl ScenarioSpec {
                     ));
                 }
                 ((1.0 / (hz * dt_s)).round() as u64).max(1)
+            }
+        };
+        let scene_rate_hz = match self.log.scene_rate {
+            None => DEFAULT_SCENE_RATE_HZ,
+            Some(rate) => {
+                let hz = rate.si();
+                if !(hz > 0.0 && hz.is_finite()) {
+                    return Err(KeyError::new(
+                        "log.scene_rate",
+                        format!("must be positive, got {hz} Hz"),
+                    ));
+                }
+                hz
             }
         };
         let temperature = match (self.atmosphere.temperature, self.atmosphere.isa_offset) {
@@ -314,6 +336,7 @@ impl ScenarioSpec {
             steps: (duration_s / dt_s).round() as u64,
             gravity_m_s2,
             log_every_steps,
+            scene_rate_hz,
             temperature,
             initial_state,
             controls,
@@ -326,6 +349,7 @@ struct ValidatedNumbers {
     steps: u64,
     gravity_m_s2: f64,
     log_every_steps: u64,
+    scene_rate_hz: f64,
     temperature: TemperatureSpec,
     initial_state: RigidBodyState,
     controls: BladePitch,
@@ -334,7 +358,7 @@ struct ValidatedNumbers {
 impl Scenario {
     /// A scenario built in code rather than read from a file (for tests and library users):
     /// rapier, standard gravity and ISA, no inputs, events or wind, SAS engaged, logging every
-    /// step to `logs/<name>.mcap`. Adjust fields with struct-update syntax.
+    /// step to `logs/<name>.mcap` with the scene at the default rate. Adjust fields with struct-update syntax.
     pub fn in_code(
         name: &str,
         model: Model,
@@ -359,6 +383,7 @@ impl Scenario {
             controls,
             log_path: PathBuf::from("logs").join(format!("{name}.mcap")),
             log_every_steps: 1,
+            scene_rate_hz: DEFAULT_SCENE_RATE_HZ,
             inputs: InputSchedule::default(),
             events: EventSet::new(Vec::new()),
             wind: WindModel::default(),
@@ -436,6 +461,7 @@ impl Scenario {
             controls,
             log_path,
             log_every_steps: n.log_every_steps,
+            scene_rate_hz: n.scene_rate_hz,
             inputs,
             events,
             wind: WindModel::new(dryden, gusts),

@@ -28,7 +28,7 @@
 use crate::airframe::downwash::Downwash;
 use crate::airframe::flow::LocalFlow;
 use crate::airframe::lift_curve::LiftCurve;
-use crate::component::{Component, ComponentInput, Wrench};
+use crate::component::{Component, ComponentInput, Outline, Wrench};
 use nalgebra::{Matrix3, Vector3};
 
 /// Which way the surface lies.
@@ -114,6 +114,16 @@ impl LiftingSurface {
 }
 
 impl Component for LiftingSurface {
+    /// A flat rectangle of the surface's area and aspect ratio: span √(A S), chord S/span.
+    fn outline(&self) -> Option<Outline> {
+        let span_m = (self.lift_curve.aspect_ratio * self.area_m2).sqrt();
+        Some(Outline::Surface {
+            centre_body_m: self.position_m,
+            span_m,
+            chord_m: self.area_m2 / span_m,
+            vertical: self.orientation == SurfaceOrientation::Vertical,
+        })
+    }
     fn name(&self) -> &str {
         &self.name
     }

@@ -1,13 +1,18 @@
 //! The rotors as aircraft components: [`MainRotor`] (collective and cyclic) and [`TailRotor`]
 //! (collective only), both the same blade-element [`Rotor`] with different data.
 
+use super::data::Rotation;
 use super::data::RotorData;
 use super::inflow::InflowDistribution;
 use super::solution::RotorSolution;
 use super::solver::{InflowInput, Rotor, RotorControls};
 use crate::airframe::Downwash;
-use crate::component::{Component, ComponentInput, ComponentRole, RotorWake, Wrench};
+use crate::component::{
+    BladeOutline, Component, ComponentInput, ComponentRole, Outline, RotorOutline, RotorWake,
+    Wrench,
+};
 use crate::input::KeyError;
+use std::f64::consts::TAU;
 
 /// Telemetry fields of both rotor components, in order (units in the names; flapping in the
 /// handbook's form β = a₀ − a₁ cos ψ − b₁ sin ψ relative to the hub plane; hub moments and
@@ -176,7 +181,10 @@ impl Component for MainRotor {
         &self.name
     }
     fn telemetry_fields(&self) -> Vec<String> {
-        ROTOR_TELEMETRY.iter().map(|s| s.to_string()).collect()
+        telemetry_fields(&self.rotor)
+    }
+    fn outline(&self) -> Option<Outline> {
+        Some(Outline::Rotor(outline(&self.rotor)))
     }
     fn loads(&self, input: &ComponentInput, telemetry: &mut Vec<f64>) -> Wrench {
         self.loads_and_wake(input, telemetry).0
@@ -230,6 +238,7 @@ impl Component for MainRotor {
     ) -> (Wrench, Option<RotorWake>) {
         let s = self.solve_for(input);
         push_telemetry(&self.rotor, &s, input.controls.collective_rad, telemetry);
+        push_blade_telemetry(&self.rotor, &s, input.time_s, telemetry);
         (self.rotor.wrench_at_cg(&s), Some(wake_of(&s)))
     }
 }
@@ -290,7 +299,10 @@ impl Component for TailRotor {
         &self.name
     }
     fn telemetry_fields(&self) -> Vec<String> {
-        ROTOR_TELEMETRY.iter().map(|s| s.to_string()).collect()
+        telemetry_fields(&self.rotor)
+    }
+    fn outline(&self) -> Option<Outline> {
+        Some(Outline::Rotor(outline(&self.rotor)))
     }
     fn loads(&self, input: &ComponentInput, telemetry: &mut Vec<f64>) -> Wrench {
         let s = self.evaluate(input);
@@ -300,9 +312,85 @@ impl Component for TailRotor {
             input.controls.tail_collective_rad,
             telemetry,
         );
+        push_blade_telemetry(&self.rotor, &s, input.time_s, telemetry);
         self.rotor.wrench_at_cg(&s)
     }
     fn role(&self) -> ComponentRole {
         ComponentRole::TailRotor
+    }
+}
+
+/// Per-blade telemetry fields, after [`ROTOR_TELEMETRY`]: the azimuth ψ₀ of blade 0, then for
+/// each blade b (0-based, as in the rotor's `blades[b]`) its flap angle at its own azimuth
+/// ψ₀ + 2πb/N (all solved harmonics), its first-harmonic flapping a₀, a₁, b₁, and its tip
+/// radius (shorter than its neighbours' for a damaged blade).
+pub fn blade_telemetry_fields(blade_count: usize) -> Vec<String> {
+    let mut names = vec!["azimuth_deg".to_string()];
+    for b in 0..blade_count {
+        for field in ["flap_deg", "a0_deg", "a1_deg", "b1_deg", "radius_m"] {
+            names.push(format!("blade{b}_{field}"));
+        }
+    }
+    names
+}
+
+fn telemetry_fields(rotor: &Rotor) -> Vec<String> {
+    let mut names: Vec<String> = ROTOR_TELEMETRY.iter().map(|s| s.to_string()).collect();
+    names.extend(blade_telemetry_fields(rotor.data().blade_count));
+    names
+}
+
+/// Azimuth of blade 0 at `time_s`: ψ₀ = Ω t (the governed rotor starts at ψ₀ = 0), in
+/// [0, 2π), rad.
+pub fn blade0_azimuth_rad(rotor: &Rotor, time_s: f64) -> f64 {
+    (rotor.data().rotor_speed_rad_s * time_s).rem_euclid(TAU)
+}
+
+fn push_blade_telemetry(rotor: &Rotor, s: &RotorSolution, time_s: f64, telemetry: &mut Vec<f64>) {
+    let data = rotor.data();
+    let psi0 = blade0_azimuth_rad(rotor, time_s);
+    telemetry.push(psi0.to_degrees());
+    let n = data.blade_count;
+    for (b, blade) in data.blades.iter().enumerate() {
+        let (flap, a0, a1, b1) = rotor.blade_flap(s, b).map_or((0.0, 0.0, 0.0, 0.0), |f| {
+            let psi = psi0 + TAU * b as f64 / n as f64;
+            (f.angle_at(psi).0, f.a0_rad(), f.a1_rad(), f.b1_rad())
+        });
+        telemetry.extend_from_slice(&[
+            flap.to_degrees(),
+            a0.to_degrees(),
+            a1.to_degrees(),
+            b1.to_degrees(),
+            blade.tip_radius_m,
+        ]);
+    }
+}
+
+/// The rotor as the 3D scene draws it. A blade `differs` when its data are not those of the
+/// rotor's usual blade: the one most blades share; on a tie, the longest of the tied (a
+/// shortened blade is never the usual one), then the first.
+fn outline(rotor: &Rotor) -> RotorOutline {
+    let data = rotor.data();
+    let blades = &data.blades;
+    let count = |b: &super::blade::Blade| blades.iter().filter(|o| *o == b).count();
+    let usual = blades.iter().enumerate().max_by(|(i, a), (j, b)| {
+        count(a)
+            .cmp(&count(b))
+            .then(a.tip_radius_m.total_cmp(&b.tip_radius_m))
+            .then(j.cmp(i))
+    });
+    RotorOutline {
+        hub_body_m: data.hub_position_body_m,
+        body_to_hub: rotor.body_to_rotor(),
+        clockwise: data.rotation == Rotation::Clockwise,
+        blades: blades
+            .iter()
+            .map(|b| BladeOutline {
+                radius_m: b.tip_radius_m,
+                hinge_offset_m: b.hinge_offset_m,
+                chord_m: b.chord_m,
+                differs: usual.is_some_and(|(_, u)| u != b),
+            })
+            .collect(),
     }
 }
