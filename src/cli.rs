@@ -1,4 +1,4 @@
-//! The `helidyn` command line: `run`, `inspect`.
+//! The `helidyn` command line: `run`, `inspect`, `plot`, `export`, `trim`, `linearize`.
 
 use crate::aircraft::Model;
 use crate::atmosphere::TemperatureSpec;
@@ -52,6 +52,18 @@ enum Command {
     },
     /// Print the channels, schemas, message counts, time range and metadata of an MCAP log.
     Inspect { file: PathBuf },
+    /// Write channels of a log to a CSV file: `time_s`, then one `topic:field` column per
+    /// field; one row per distinct log time, a cell empty where its channel has no message at
+    /// that time.
+    Export {
+        file: PathBuf,
+        /// Output CSV file.
+        #[arg(long)]
+        csv: PathBuf,
+        /// Topics (all their fields) or `topic:field` items; default every helidyn channel.
+        #[arg(long, num_args = 1.., value_delimiter = ',')]
+        channels: Vec<String>,
+    },
     /// Trim an aircraft at a flight condition and print controls, attitudes, flapping, inflow,
     /// rotor forces, torque and power.
     Trim {
@@ -173,6 +185,11 @@ pub fn main() -> ExitCode {
             output,
         }) => draw(&file, &channels, &output),
         Some(Command::Inspect { file }) => inspect(&file),
+        Some(Command::Export {
+            file,
+            csv,
+            channels,
+        }) => export(&file, &channels, &csv),
         Some(Command::Trim {
             aircraft,
             condition,
@@ -266,6 +283,13 @@ fn run(scenario: Option<PathBuf>, output: Option<PathBuf>, plot: bool) -> Result
 fn inspect(file: &Path) -> Result<(), CliError> {
     let summary = crate::log::summarize(file).map_err(|e| CliError::Other(e.to_string()))?;
     print_stdout(format_args!("{summary}"));
+    Ok(())
+}
+
+fn export(log: &Path, channels: &[String], out: &Path) -> Result<(), CliError> {
+    let summary = crate::export::export_csv(log, channels, out)
+        .map_err(|e| CliError::Other(e.to_string()))?;
+    eprintln!("{summary}");
     Ok(())
 }
 

@@ -25,6 +25,7 @@ pub mod cli;
 pub mod component;
 pub mod dynamics;
 pub mod events;
+pub mod export;
 pub mod geometry;
 pub mod input;
 pub mod inputs;

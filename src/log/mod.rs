@@ -37,14 +37,16 @@
 //!
 //! # Reading
 //! [`summarize`] describes a file for `helidyn inspect`; [`read_topic`] iterates one topic's
-//! messages, decodable into the generated types or, via the schema record, into field values.
-//! Both read truncated files up to the defect.
+//! messages, decodable into the generated types or, via the schema record, into field values;
+//! [`read_tables`] reads whole channels as tables of numbers (export, analyses). All read
+//! truncated files up to the defect.
 
 mod error;
 pub mod proto;
 mod read;
 mod schema;
 mod sink;
+mod table;
 mod write;
 
 pub use error::LogError;
@@ -53,6 +55,7 @@ pub use read::{
     TimeRange, TopicMessage, TopicMessages, read_attachments, read_messages, read_topic, summarize,
 };
 pub use schema::PROTOBUF_ENCODING;
+pub use table::{Table, Tables, read_tables};
 pub use write::{
     BODY_FRAME_ID, Channel, ChunkCompression, DynamicChannel, LogOptions, LogWriter,
     RUN_METADATA_NAME, RunMetadata, TOML_MEDIA_TYPE, WORLD_FRAME_ID, set_world_to_body_transform,
