@@ -106,7 +106,11 @@ type Column = (usize, usize);
 /// Writes `channels` of the log `log` to the CSV file `out`. `channels` items are topics
 /// (every field) or `topic:field`; empty means every helidyn channel (all but the published
 /// `foxglove.*` schemas, whose numbers repeat `/state` or describe the scene).
-pub fn export_csv(log: &Path, channels: &[String], out: &Path) -> Result<ExportSummary, ExportError> {
+pub fn export_csv(
+    log: &Path,
+    channels: &[String],
+    out: &Path,
+) -> Result<ExportSummary, ExportError> {
     let tables = read_tables(log, None)?;
     let columns = select(log, &tables.tables, channels)?;
     let mut times: Vec<u64> = columns

@@ -134,12 +134,14 @@ fn main_rotor_hover_loads_and_torque_reaction() {
     let mut t = Vec::new();
     let w = rotor.loads(&inp, &mut t);
     let names: Vec<String> = rotor.telemetry_fields();
+    // The rotor-level fields, then the per-blade ones.
     assert_eq!(
-        names,
-        ROTOR_TELEMETRY
-            .iter()
-            .map(|s| s.to_string())
-            .collect::<Vec<_>>()
+        names[..ROTOR_TELEMETRY.len()],
+        ROTOR_TELEMETRY.map(String::from)
+    );
+    assert_eq!(
+        names[ROTOR_TELEMETRY.len()..],
+        helidyn::rotor::components::blade_telemetry_fields(main_data().blade_count)
     );
     assert_eq!(t.len(), names.len());
     let thrust = t[0];
