@@ -1,0 +1,239 @@
+//! The documentation and the shipped viewer layout against real run logs: `docs/channels.md`
+//! lists every topic and field a run writes, and `viewers/helidyn-layout.json` (Foxglove and
+//! Lichtblick) is valid and refers only to topics and fields that exist.
+
+use helidyn::log::{read_tables, summarize};
+use helidyn::scenario::Scenario;
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+/// The first 0.1 s of the default scenario, on an aircraft with or without edits.
+fn short_run(dir: &Path, edit: Option<(&str, &str)>) -> PathBuf {
+    let scenario_path = repo("scenarios/handbook-b1c-pulse.toml");
+    let scenario = match edit {
+        None => Scenario::load(&scenario_path).unwrap(),
+        Some((anchor, insert)) => {
+            let aircraft =
+                std::fs::read_to_string(repo("scenarios/aircraft/handbook-sample.toml")).unwrap();
+            assert_eq!(aircraft.matches(anchor).count(), 1);
+            let aircraft_dir = dir.join("aircraft");
+            std::fs::create_dir_all(&aircraft_dir).unwrap();
+            std::fs::write(
+                aircraft_dir.join("handbook-sample.toml"),
+                aircraft.replacen(anchor, &format!("{insert}\n{anchor}"), 1),
+            )
+            .unwrap();
+            let copy = dir.join("scenario.toml");
+            std::fs::copy(&scenario_path, &copy).unwrap();
+            Scenario::load(&copy).unwrap()
+        }
+    };
+    let scenario = Scenario {
+        steps: 100,
+        ..scenario
+    };
+    let log = dir.join("run.mcap");
+    helidyn::record::record_run(&scenario, &log, &mut |_| {}).unwrap();
+    log
+}
+
+/// Topic → (schema name, numeric field names; for messages without numbers, the top-level
+/// field names the doc lists).
+fn channels(log: &Path) -> BTreeMap<String, (String, Vec<String>)> {
+    let tables = read_tables(log, None).unwrap();
+    summarize(log)
+        .unwrap()
+        .channels
+        .into_iter()
+        .map(|c| {
+            let fields = tables
+                .get(&c.topic)
+                .map(|t| t.fields.clone())
+                .unwrap_or_default();
+            (c.topic, (c.schema_name, fields))
+        })
+        .collect()
+}
+
+/// Matches `name` against a doc pattern where `<...>` stands for one or more of
+/// [A-Za-z0-9_] (and `/` in topics).
+fn matches(pattern: &str, name: &str) -> bool {
+    match pattern.find('<') {
+        None => pattern == name,
+        Some(open) => {
+            let close = pattern[open..].find('>').map(|c| open + c).unwrap();
+            let (head, tail) = (&pattern[..open], &pattern[close + 1..]);
+            let Some(rest) = name.strip_prefix(head) else {
+                return false;
+            };
+            (1..=rest.len()).any(|n| {
+                rest[..n]
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '_')
+                    && matches(tail, &rest[n..])
+            })
+        }
+    }
+}
+
+/// The doc's table: (topic pattern, schema pattern, field patterns).
+fn doc_rows() -> Vec<(String, String, Vec<String>)> {
+    let text = std::fs::read_to_string(repo("docs/channels.md")).unwrap();
+    let ticks = |cell: &str| -> Vec<String> {
+        cell.split('`')
+            .skip(1)
+            .step_by(2)
+            .map(String::from)
+            .collect()
+    };
+    text.lines()
+        .filter(|l| l.starts_with("| `/"))
+        .map(|line| {
+            let cells: Vec<&str> = line.split('|').collect();
+            (
+                ticks(cells[1])[0].clone(),
+                ticks(cells[2])[0].clone(),
+                ticks(cells[4]),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn the_channel_table_lists_every_topic_and_field_of_a_run() {
+    let dir = tempfile::tempdir().unwrap();
+    // Pitt-Peters inflow adds /component_states; a per-blade override is drawn differently
+    // but writes the same fields.
+    let log = short_run(
+        dir.path(),
+        Some((
+            "shaft_tilt = 0 ",
+            "inflow = \"pitt_peters\"\nblades = [{}, { radius = \"20 ft\" }]",
+        )),
+    );
+    let rows = doc_rows();
+    assert!(rows.len() >= 15, "{} rows", rows.len());
+    let logged = channels(&log);
+    assert!(logged.contains_key("/component_states") && logged.contains_key("/scene"));
+    for (topic, (schema, fields)) in &logged {
+        // Top-level names of flattened sub-messages (`translation.x` → `translation`).
+        let tops: BTreeSet<&str> = fields
+            .iter()
+            .map(|f| f.split('.').next().unwrap())
+            .collect();
+        // The `/components/<...>` rows differ by component kind: the one listing every field.
+        let candidates: Vec<_> = rows
+            .iter()
+            .filter(|(t, s, _)| {
+                matches(t, topic)
+                    && (matches(s, schema)
+                        || s.ends_with("<Name>") && schema.starts_with("helidyn.components."))
+            })
+            .collect();
+        assert!(
+            !candidates.is_empty(),
+            "docs/channels.md has no row for {topic} ({schema})"
+        );
+        let listed = |row: &&(String, String, Vec<String>)| {
+            tops.iter().all(|f| row.2.iter().any(|p| matches(p, f)))
+        };
+        assert!(
+            candidates.iter().any(listed),
+            "docs/channels.md: a field of {topic} ({tops:?}) is not listed"
+        );
+    }
+    // The other way round: every concrete topic of the table is written by the run.
+    for (topic, _, _) in &rows {
+        if !topic.contains('<') {
+            assert!(
+                logged.contains_key(topic),
+                "docs/channels.md lists {topic}, which a run does not write"
+            );
+        }
+    }
+}
+
+/// Foxglove message paths in a panel config: `/topic.field.subfield`.
+fn message_paths(config: &serde_json::Value, out: &mut Vec<String>) {
+    match config {
+        serde_json::Value::Object(map) => {
+            for (key, value) in map {
+                match (key.as_str(), value) {
+                    ("value" | "topicPath" | "topicToRender", serde_json::Value::String(s)) => {
+                        out.push(s.clone())
+                    }
+                    _ => message_paths(value, out),
+                }
+            }
+        }
+        serde_json::Value::Array(items) => items.iter().for_each(|v| message_paths(v, out)),
+        _ => {}
+    }
+}
+
+fn panel_ids(node: &serde_json::Value, out: &mut Vec<String>) {
+    match node {
+        serde_json::Value::String(id) => out.push(id.clone()),
+        serde_json::Value::Object(split) => {
+            for side in ["first", "second"] {
+                panel_ids(&split[side], out);
+            }
+            assert!(matches!(
+                split["direction"].as_str(),
+                Some("row" | "column")
+            ));
+        }
+        other => panic!("bad layout node {other}"),
+    }
+}
+
+#[test]
+fn the_foxglove_layout_refers_only_to_what_a_run_writes() {
+    let text = std::fs::read_to_string(repo("viewers/helidyn-layout.json")).unwrap();
+    let layout: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
+    let config = layout["configById"].as_object().expect("configById");
+    let mut ids = Vec::new();
+    panel_ids(&layout["layout"], &mut ids);
+    let placed: BTreeSet<&str> = ids.iter().map(String::as_str).collect();
+    let configured: BTreeSet<&str> = config.keys().map(String::as_str).collect();
+    assert_eq!(placed, configured, "every panel placed once and configured");
+    assert_eq!(ids.len(), placed.len());
+    let kinds: BTreeSet<&str> = ids.iter().map(|id| id.split('!').next().unwrap()).collect();
+    for kind in ["3D", "Plot", "RawMessages"] {
+        assert!(kinds.contains(kind), "no {kind} panel");
+    }
+
+    let dir = tempfile::tempdir().unwrap();
+    let logged = channels(&short_run(dir.path(), None));
+    let mut paths = Vec::new();
+    for (id, panel) in config {
+        message_paths(panel, &mut paths);
+        if id.starts_with("3D!") {
+            let topics = panel["topics"].as_object().unwrap();
+            assert!(!topics.is_empty());
+            for topic in topics.keys() {
+                assert_eq!(logged[topic].0, "foxglove.SceneUpdate", "3D topic {topic}");
+            }
+            let frame = panel["followTf"].as_str().unwrap();
+            assert!(
+                ["body", "world", "enu", "rotor_hub"].contains(&frame),
+                "{frame}"
+            );
+        }
+    }
+    assert!(paths.len() >= 20, "{paths:?}");
+    for path in &paths {
+        let (topic, field) = path.split_once('.').unwrap_or((path.as_str(), ""));
+        let Some((_, fields)) = logged.get(topic) else {
+            panic!("layout path {path}: the run writes no topic {topic}");
+        };
+        assert!(
+            field.is_empty() || fields.iter().any(|f| f == field),
+            "layout path {path}: {topic} has no field {field}; it has {fields:?}"
+        );
+    }
+}

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""Writes viewers/helidyn.rbl, the Rerun blueprint for helidyn logs, with the rerun SDK.
+
+    tests/viewers/.venv/bin/python viewers/make_blueprint.py [OUT.rbl]
+
+(run `bash tests/viewers/run.sh` once to create that virtualenv with the pinned rerun-sdk).
+
+Rerun's MCAP importer turns each protobuf channel into one struct column `<schema>:message`
+on the entity of the topic (`/state`, `/components/main_rotor`, ...). The blueprint plots
+chosen fields of those structs as time series through component mappings with a field
+selector (rerun-sdk 0.41: `SeriesLines.visualizer(mappings=[...])`, "Plot any scalar" in
+Rerun's documentation). `VIEWS` below is the one list of what is plotted; the viewer check
+(`tests/viewers/check_viewers.py`) verifies every field of it exists in a real run log.
+
+The blueprint applies to recordings whose application id is `helidyn`:
+
+    rerun mcap convert LOG.mcap --application-id helidyn --timeline-type duration -o LOG.rrd
+    rerun LOG.rrd viewers/helidyn.rbl
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import rerun as rr
+import rerun.blueprint as rrb
+from rerun.blueprint.encodings import ComponentSourceKind, VisualizerComponentMapping
+
+APPLICATION_ID = "helidyn"
+
+# (view title, entity, schema, fields): each field is a `double` of the channel's message.
+VIEWS: list[tuple[str, str, str, list[str]]] = [
+    ("Attitude (deg)", "/derived", "helidyn.Derived", ["phi_deg", "theta_deg", "psi_deg"]),
+    ("Body rates (rad/s)", "/state", "helidyn.State", ["p_rad_s", "q_rad_s", "r_rad_s"]),
+    ("Body velocities (m/s)", "/state", "helidyn.State", ["u_m_s", "v_m_s", "w_m_s"]),
+    ("Position NED (m)", "/state", "helidyn.State", ["north_m", "east_m", "down_m"]),
+    (
+        "Controls (deg)",
+        "/controls",
+        "helidyn.Controls",
+        ["collective_deg", "lon_cyclic_deg", "lat_cyclic_deg", "pedal_deg"],
+    ),
+    (
+        "Main rotor flapping (deg)",
+        "/components/main_rotor",
+        "helidyn.components.MainRotor",
+        ["a0_deg", "a1_deg", "b1_deg", "blade0_flap_deg", "blade1_flap_deg"],
+    ),
+    (
+        "Specific force at the c.g. (m/s²)",
+        "/derived",
+        "helidyn.Derived",
+        ["specific_force_x_m_s2", "specific_force_y_m_s2", "specific_force_z_m_s2"],
+    ),
+    (
+        "Main rotor thrust (N) and power (W)",
+        "/components/main_rotor",
+        "helidyn.components.MainRotor",
+        ["thrust_n", "power_w"],
+    ),
+]
+
+
+def series(schema: str, field: str) -> rrb.Visualizer:
+    """A line of one struct field: `Scalars:scalars` read from `<schema>:message` at `.field`."""
+    return rr.SeriesLines(names=field).visualizer(
+        mappings=[
+            VisualizerComponentMapping(
+                target="Scalars:scalars",
+                source_kind=ComponentSourceKind.SourceComponent,
+                source_component=f"{schema}:message",
+                selector=f".{field}",
+            )
+        ]
+    )
+
+
+def blueprint() -> rrb.Blueprint:
+    plots = [
+        rrb.TimeSeriesView(
+            name=title,
+            origin="/",
+            contents=[entity],
+            overrides={entity: [series(schema, f) for f in fields]},
+        )
+        for title, entity, schema, fields in VIEWS
+    ]
+    return rrb.Blueprint(
+        rrb.Vertical(
+            rrb.Grid(*plots, grid_columns=2),
+            rrb.TextLogView(name="Events", origin="/events"),
+            row_shares=[5, 1],
+        ),
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(state="collapsed"),
+    )
+
+
+def main() -> int:
+    out = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(__file__).with_name("helidyn.rbl")
+    blueprint().save(APPLICATION_ID, str(out))
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
