@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks that external viewers understand a helidyn MCAP log.
 
-Usage: check_viewers.py LOG.mcap  (normally through run.sh, which sets up the virtualenv)
+Usage: check_viewers.py [--damaged-blade] LOG.mcap  (normally through run.sh, which sets up the
+virtualenv)
 
 1. Decodes every message with the `mcap` + `mcap-protobuf-support` libraries (the reference
    Python MCAP reader), from each channel's schema record alone: that is what Foxglove,
@@ -14,6 +15,12 @@ Usage: check_viewers.py LOG.mcap  (normally through run.sh, which sets up the vi
      runtime-defined channel must be present;
    - every `foxglove.FrameTransform` channel became a Rerun `Transform3D` (translation,
      quaternion, parent and child frame) with the logged values.
+3. The 3D scene (`foxglove.SceneUpdate`, drawn by Foxglove and Lichtblick; Rerun 0.41 does not
+   import it): every `/scene` message holds the airframe and one entity per rotor with a box
+   per blade, every entity's frame is `world` or a frame some transform defines; with
+   `--damaged-blade`, some blade is drawn shortened (red, metadata "shortened").
+4. The Rerun blueprint's plotted fields (`viewers/make_blueprint.py` VIEWS) exist as `double`
+   fields of channels of the log with the schema the blueprint maps.
 
 Exits 0 if all holds, 1 with a loud message listing every failure otherwise.
 """
@@ -233,6 +240,61 @@ def check_transform_channel(channel: Channel, batches: list[pa.RecordBatch]) -> 
     ok(f"{where}: Transform3D with {len(messages)} rows equal to the MCAP poses, frames {sorted(frames)}")
 
 
+def check_scene(channels: dict[str, Channel], damaged_blade: bool) -> None:
+    """Step 3: the SceneUpdate channels hold the aircraft, in frames the transforms define."""
+    frames = {"world"}
+    for c in channels.values():
+        if c.schema_name == FRAME_TRANSFORM:
+            frames.update(m.child_frame_id for _, m in c.messages)
+            frames.update(m.parent_frame_id for _, m in c.messages)
+    scene = channels.get("/scene")
+    if scene is None or scene.schema_name != "foxglove.SceneUpdate":
+        fail("the log has no /scene channel of foxglove.SceneUpdate")
+        return
+    shortened = 0
+    for time_ns, update in scene.messages:
+        ids = [e.id for e in update.entities]
+        if "airframe" not in ids or not any(len(e.cubes) >= 2 and e.cylinders for e in update.entities):
+            fail(f"/scene at {time_ns} ns: entities {ids} lack the airframe or a rotor with blades")
+            return
+        for e in update.entities:
+            if e.frame_id not in frames:
+                fail(f"/scene entity {e.id} is drawn in frame {e.frame_id!r}, which no transform defines")
+                return
+            if any(c.color.r > 0.8 and c.color.g < 0.3 for c in e.cubes) and any(
+                "shortened" in kv.value for kv in e.metadata
+            ):
+                shortened += 1
+    for topic in ("/scene/trail",):
+        if topic not in channels:
+            fail(f"the log has no {topic} channel")
+    if damaged_blade and shortened == 0:
+        fail("--damaged-blade: no /scene message draws a shortened (red) blade")
+        return
+    ok(
+        f"/scene: {len(scene.messages)} frames with the airframe and rotor blades in frames "
+        f"{sorted(frames)}" + (f"; a shortened blade in {shortened} rotor entities" if damaged_blade else "")
+    )
+
+
+def check_blueprint_fields(channels: dict[str, Channel]) -> None:
+    """Step 4: every field the Rerun blueprint plots is a double of the mapped channel."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent.parent / "viewers"))
+    from make_blueprint import VIEWS  # noqa: E402  (the blueprint's own list)
+
+    count = 0
+    for title, entity, schema, fields in VIEWS:
+        c = channels.get(entity)
+        if c is None or c.schema_name != schema:
+            fail(f"blueprint view {title!r}: no channel {entity} of {schema} in the log")
+            continue
+        for f in fields:
+            count += 1
+            if f not in c.double_fields:
+                fail(f"blueprint view {title!r}: {entity} has no double field {f}")
+    ok(f"blueprint: the {count} plotted fields of {len(VIEWS)} views exist in the log")
+
+
 def report() -> int:
     if failures:
         bar = "!" * 78
@@ -246,10 +308,13 @@ def report() -> int:
 
 
 def main() -> int:
-    if len(sys.argv) != 2:
+    args = sys.argv[1:]
+    damaged_blade = "--damaged-blade" in args
+    args = [a for a in args if a != "--damaged-blade"]
+    if len(args) != 1:
         print(__doc__, file=sys.stderr)
         return 2
-    mcap_path = Path(sys.argv[1])
+    mcap_path = Path(args[0])
     if not mcap_path.is_file():
         fail(f"{mcap_path} is not a file")
         return report()
@@ -285,6 +350,8 @@ def main() -> int:
             check_transform_channel(c, batches.get(c.topic, []))
         except (ValueError, TypeError, AttributeError, IndexError) as error:
             fail(f"{c.topic}: unexpected .rrd contents: {error}")
+    check_scene(channels, damaged_blade)
+    check_blueprint_fields(channels)
     return report()
 
 

@@ -1,19 +1,33 @@
 #!/usr/bin/env bash
 # Viewer check: does an external toolchain understand a helidyn MCAP log?
 #
-#   tests/viewers/run.sh LOG.mcap
+#   tests/viewers/run.sh [--damaged-blade] [--screenshot OUT.png] LOG.mcap
 #
 # Creates tests/viewers/.venv (gitignored) on first use with the pinned packages of
 # requirements.txt from PyPI (rerun-sdk ships the `rerun` CLI), then runs check_viewers.py:
-# every message decoded from its schema record with mcap-protobuf-support, and
-# `rerun mcap convert` checked to give typed per-field columns and a Transform3D.
+# every message decoded from its schema record with mcap-protobuf-support, `rerun mcap
+# convert` checked to give typed per-field columns and a Transform3D, the 3D scene's entities
+# (with --damaged-blade: a shortened blade among them) and the Rerun blueprint's fields.
+# With --screenshot, screenshot.py also takes a headless screenshot of the Rerun viewer showing
+# the log with viewers/helidyn.rbl (Xvfb + Mesa's software Vulkan, installed from Debian's
+# packages on first use when running as root) and checks it is not blank.
 # Exits non-zero, loudly, if anything is not so.
 set -euo pipefail
 
-if [ "$#" -ne 1 ]; then
-    echo "usage: $0 LOG.mcap" >&2
+usage() {
+    echo "usage: $0 [--damaged-blade] [--screenshot OUT.png] LOG.mcap" >&2
     exit 2
-fi
+}
+check_args=()
+screenshot=""
+while [ "$#" -gt 1 ]; do
+    case "$1" in
+        --damaged-blade) check_args+=("$1"); shift ;;
+        --screenshot) screenshot="$2"; shift 2 ;;
+        *) usage ;;
+    esac
+done
+[ "$#" -eq 1 ] || usage
 log="$1"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 venv="$here/.venv"
@@ -38,4 +52,21 @@ if [ ! -f "$XDG_CONFIG_HOME/rerun/analytics.json" ]; then
     rerun analytics disable > /dev/null 2>&1 || true
 fi
 
-exec "$venv/bin/python" "$here/check_viewers.py" "$log"
+"$venv/bin/python" "$here/check_viewers.py" "${check_args[@]}" "$log"
+
+if [ -n "$screenshot" ]; then
+    # Xvfb and lavapipe (Mesa's CPU Vulkan driver, which wgpu uses for the viewer).
+    lavapipe=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
+    if ! command -v Xvfb > /dev/null || [ ! -f "$lavapipe" ]; then
+        if [ "$(id -u)" -ne 0 ]; then
+            echo "viewer check: the screenshot needs Xvfb and mesa-vulkan-drivers:" \
+                 "apt-get install xvfb mesa-vulkan-drivers libvulkan1" >&2
+            exit 1
+        fi
+        echo "viewer check: installing xvfb mesa-vulkan-drivers libvulkan1" >&2
+        apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+            xvfb xauth mesa-vulkan-drivers libvulkan1 > /dev/null
+    fi
+    "$venv/bin/python" "$here/screenshot.py" "$log" "$screenshot"
+fi
