@@ -14,8 +14,8 @@
 //!    an equilibrium: [`trim`], then [`linearize`] (A, B, derivatives, roots, modes);
 //! 4. the executive [`sim`], which calls the stages in a fixed order each step;
 //! 5. batches: [`sweep`] (many variants of a scenario in parallel, one CSV row each);
-//! 6. output: [`record`] (run → log messages), [`log`] (MCAP writer and reader), [`plot`]
-//!    (time-history figures from a log).
+//! 6. output: [`record`] (run → log messages), [`scene`] (the 3D scene in the log), [`log`]
+//!    (MCAP writer and reader), [`plot`] (time-history figures from a log), [`export`] (CSV).
 //!
 //! The command-line front end is in [`cli`].
 
@@ -26,6 +26,7 @@ pub mod cli;
 pub mod component;
 pub mod dynamics;
 pub mod events;
+pub mod export;
 pub mod geometry;
 pub mod input;
 pub mod inputs;
@@ -36,6 +37,7 @@ pub mod record;
 pub mod rotor;
 pub mod sas;
 pub mod scenario;
+pub mod scene;
 pub mod sim;
 pub mod sweep;
 pub mod trim;
