@@ -37,6 +37,7 @@ fn main_rotor() -> Rotor {
         tip_loss_factor: 0.97,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     };
     Rotor::new(RotorData::identical_blades(
         4,
@@ -67,6 +68,7 @@ fn tail_rotor() -> Rotor {
         tip_loss_factor: 0.97,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     };
     let mut data = RotorData::identical_blades(
         4,

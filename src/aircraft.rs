@@ -29,7 +29,7 @@
 use crate::airframe::spec::{FuselageSpec, LiftingSurfaceSpec};
 use crate::component::{Component, ComponentInput, ConstantLoad, TabulatedLoad, Wrench};
 use crate::dynamics::MassProperties;
-use crate::geometry::{ReferenceFrame, StationPoint};
+use crate::geometry::{PositionSpec, ReferenceFrame, StationPoint};
 use crate::input::{InputError, KeyError};
 use crate::inputs::ActuatorLimits;
 use crate::rotor::spec::RotorSpec;
@@ -61,6 +61,9 @@ pub struct AircraftSpec {
     /// Stability augmentation channels ([`crate::sas`]).
     #[serde(default)]
     pub sas: SasSpec,
+    /// The pilot's seat, where vibration is reported by default ([`crate::vibration`]).
+    #[serde(default)]
+    pub cockpit: Option<PositionSpec>,
     #[serde(default)]
     pub components: Vec<ComponentSpec>,
 }
@@ -385,6 +388,11 @@ pub struct Model {
     /// The file it came from, and its text (logged as an attachment).
     pub source_path: PathBuf,
     pub source_text: String,
+    /// How the file places points (station/butt line/water line against the c.g.), for
+    /// positions given later, in a scenario.
+    pub frame: ReferenceFrame,
+    /// The pilot's seat in body axes relative to the c.g., m, if the file gives it.
+    pub cockpit_body_m: Option<Vector3<f64>>,
 }
 
 impl Model {
@@ -392,7 +400,28 @@ impl Model {
     /// excluded). Wake producers are evaluated first (the model is built with them at the front)
     /// and their wake is passed to the components after them, as the executive's fixed order
     /// requires. `telemetry`, when given, gets one vector per component.
-    pub fn loads(&self, input: &ComponentInput, mut telemetry: Option<&mut [Vec<f64>]>) -> Wrench {
+    pub fn loads(&self, input: &ComponentInput, telemetry: Option<&mut [Vec<f64>]>) -> Wrench {
+        self.sum_loads(input, None, telemetry)
+    }
+
+    /// [`Model::loads`] with the main rotor's instantaneous hub load at blade-1 azimuth
+    /// `rotor_azimuth_rad` instead of its revolution mean ([`Component::loads_at_azimuth`]):
+    /// the loads of the time-domain run with periodic rotor forcing.
+    pub fn loads_at_azimuth(
+        &self,
+        input: &ComponentInput,
+        rotor_azimuth_rad: f64,
+        telemetry: Option<&mut [Vec<f64>]>,
+    ) -> Wrench {
+        self.sum_loads(input, Some(rotor_azimuth_rad), telemetry)
+    }
+
+    fn sum_loads(
+        &self,
+        input: &ComponentInput,
+        rotor_azimuth_rad: Option<f64>,
+        mut telemetry: Option<&mut [Vec<f64>]>,
+    ) -> Wrench {
         let mut total = Wrench::ZERO;
         let mut input = *input;
         let all_states = input.states;
@@ -405,7 +434,10 @@ impl Model {
             };
             slot.clear();
             input.states = component_states(all_states, &mut offset, c.state_count());
-            let (wrench, wake) = c.loads_and_wake(&input, slot);
+            let (wrench, wake) = match rotor_azimuth_rad {
+                None => c.loads_and_wake(&input, slot),
+                Some(psi) => c.loads_at_azimuth(&input, psi, slot),
+            };
             total += wrench;
             if wake.is_some() {
                 input.rotor_wake = wake;
@@ -532,6 +564,10 @@ impl AircraftSpec {
             .sas
             .build(&actuator_limits)
             .map_err(|e| e.within("sas"))?;
+        let cockpit_body_m = match &self.cockpit {
+            Some(p) => Some(frame.body_position_m("cockpit", p)?),
+            None => None,
+        };
         Ok(Model {
             name: self.name,
             mass,
@@ -541,6 +577,8 @@ impl AircraftSpec {
             components,
             source_path,
             source_text,
+            frame,
+            cockpit_body_m,
         })
     }
 }

@@ -1,4 +1,4 @@
-//! The `helidyn` command line: `run`, `inspect`.
+//! The `helidyn` command line: `run`, `inspect`, `trim`, `linearize`, `plot`, `vibration`.
 
 use crate::aircraft::Model;
 use crate::atmosphere::TemperatureSpec;
@@ -52,6 +52,21 @@ enum Command {
     },
     /// Print the channels, schemas, message counts, time range and metadata of an MCAP log.
     Inspect { file: PathBuf },
+    /// Print a run's vibration per n/rev (1 … 8) in x, y, z and resultant, in g, from its
+    /// `/vibration` channel over whole revolutions.
+    Vibration {
+        file: PathBuf,
+        /// Station in body axes from the c.g. (x forward, y right, z down), e.g.
+        /// `153in,-20in,32in` (default: the station the run logged).
+        #[arg(long)]
+        station: Option<String>,
+        /// Whole revolutions analysed.
+        #[arg(long, default_value_t = 4)]
+        revolutions: usize,
+        /// Start of the analysis, e.g. `6s` (default: the last revolutions of the run).
+        #[arg(long)]
+        start: Option<String>,
+    },
     /// Trim an aircraft at a flight condition and print controls, attitudes, flapping, inflow,
     /// rotor forces, torque and power.
     Trim {
@@ -173,6 +188,12 @@ pub fn main() -> ExitCode {
             output,
         }) => draw(&file, &channels, &output),
         Some(Command::Inspect { file }) => inspect(&file),
+        Some(Command::Vibration {
+            file,
+            station,
+            revolutions,
+            start,
+        }) => vibration(&file, station.as_deref(), revolutions, start.as_deref()),
         Some(Command::Trim {
             aircraft,
             condition,
@@ -266,6 +287,42 @@ fn run(scenario: Option<PathBuf>, output: Option<PathBuf>, plot: bool) -> Result
 fn inspect(file: &Path) -> Result<(), CliError> {
     let summary = crate::log::summarize(file).map_err(|e| CliError::Other(e.to_string()))?;
     print_stdout(format_args!("{summary}"));
+    Ok(())
+}
+
+fn vibration(
+    file: &Path,
+    station: Option<&str>,
+    revolutions: usize,
+    start: Option<&str>,
+) -> Result<(), CliError> {
+    let station = match station {
+        None => None,
+        Some(text) => {
+            let parts: Vec<&str> = text.split(',').collect();
+            if parts.len() != 3 {
+                return Err(CliError::Usage(format!(
+                    "--station: give x,y,z with units, e.g. 153in,-20in,32in; got {text:?}"
+                )));
+            }
+            let mut r = nalgebra::Vector3::zeros();
+            for (i, p) in parts.iter().enumerate() {
+                r[i] = quantity("station", p.trim(), QuantityKind::LENGTH)?;
+            }
+            Some(r)
+        }
+    };
+    let start_s = match start {
+        Some(t) => Some(quantity("start", t, QuantityKind::TIME)?),
+        None => None,
+    };
+    let window = crate::vibration::AnalysisWindow {
+        revolutions,
+        start_s,
+    };
+    let table = crate::vibration::from_log(file, station, window)
+        .map_err(|e| CliError::Other(e.to_string()))?;
+    print_stdout(format_args!("{table}"));
     Ok(())
 }
 

@@ -164,6 +164,24 @@ pub trait Component: Send + Sync + std::fmt::Debug {
     ) -> (Wrench, Option<RotorWake>) {
         (self.loads(input, telemetry), None)
     }
+    /// [`Component::loads_and_wake`] with the main rotor's blade 1 at azimuth
+    /// `rotor_azimuth_rad`: a main rotor returns its instantaneous hub load there, the sum of
+    /// every blade's root loads at its own azimuth (the periodic forcing of the RTVIB method,
+    /// seed 001 §4), instead of the revolution mean. Everything else: the same as
+    /// `loads_and_wake`.
+    fn loads_at_azimuth(
+        &self,
+        input: &ComponentInput,
+        _rotor_azimuth_rad: f64,
+        telemetry: &mut Vec<f64>,
+    ) -> (Wrench, Option<RotorWake>) {
+        self.loads_and_wake(input, telemetry)
+    }
+    /// The blade-element rotor behind a main-rotor component, for the models that rebuild it
+    /// with other blades or settings (blade damage, vibration); `None` for everything else.
+    fn as_main_rotor(&self) -> Option<&crate::rotor::MainRotor> {
+        None
+    }
 }
 
 /// A constant force and moment in body axes. Used for tests and as a simple trim ballast.

@@ -7,7 +7,8 @@
 //!    [`scenario`] (scenario file → validated [`scenario::Scenario`]), [`geometry`] (positions by
 //!    body coordinates or station/butt line/water line);
 //! 2. physical models, each behind one narrow interface ([`component::Component`]):
-//!    [`atmosphere`], [`rotor`], [`airframe`], generic body loads in [`component`]; the
+//!    [`atmosphere`], [`rotor`] (with blade [`damage`]), [`airframe`], generic body loads in
+//!    [`component`]; the
 //!    flight-control stages: scripted [`inputs`] and actuators, [`sas`], [`events`], and the
 //!    wind ([`turbulence`]);
 //! 3. propagation: [`dynamics`] (6-DOF equations, rapier and RK4 integrators); analysis about
@@ -23,6 +24,7 @@ pub mod airframe;
 pub mod atmosphere;
 pub mod cli;
 pub mod component;
+pub mod damage;
 pub mod dynamics;
 pub mod events;
 pub mod geometry;
@@ -39,3 +41,4 @@ pub mod sim;
 pub mod trim;
 pub mod turbulence;
 pub mod units;
+pub mod vibration;

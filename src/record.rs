@@ -3,7 +3,8 @@
 //! Channels: `/state` (`helidyn.State`), `/derived` (`helidyn.Derived`), `/controls`
 //! (`helidyn.Controls`), `/tf` (`foxglove.FrameTransform`, world → body), `/events`
 //! (`foxglove.Log`: run start, end, divergence) and one `/components/<name>` channel per force
-//! component carrying its telemetry fields.
+//! component carrying its telemetry fields; `/vibration` ([`crate::vibration::VIBRATION_FIELDS`])
+//! in runs with periodic rotor forcing.
 
 use crate::inputs::Actuators;
 use crate::log::proto::foxglove::{self, log::Level};
@@ -34,6 +35,8 @@ struct RunChannels {
     sas: Option<DynamicChannel>,
     actuators: DynamicChannel,
     wind: DynamicChannel,
+    /// `/vibration`, in runs with periodic rotor forcing.
+    vibration: Option<DynamicChannel>,
 }
 
 /// A runtime channel of named values; protobuf field names cannot hold dots.
@@ -144,7 +147,17 @@ fn open(scenario: &Scenario, path: &Path) -> Result<(LogWriter, RunChannels), Lo
         &WindModel::telemetry_fields(),
     )?
     .expect("the wind always reports");
+    let vibration = match scenario.vibration {
+        Some(_) => values_channel(
+            &mut log,
+            crate::vibration::VIBRATION_TOPIC,
+            "helidyn.Vibration",
+            &crate::vibration::VIBRATION_FIELDS.map(String::from),
+        )?,
+        None => None,
+    };
     let channels = RunChannels {
+        vibration,
         pilot_demand: log.add_channel("/pilot_demand")?,
         sas,
         actuators,
@@ -263,6 +276,37 @@ fn write_record(log: &mut LogWriter, ch: &RunChannels, r: &StepRecord) -> Result
     log.write_body_pose(ch.transform, t, [p.x, p.y, p.z], [q.w, q.i, q.j, q.k])?;
     if let Some(channel) = ch.component_states {
         log.write_values(channel, t, r.component_states)?;
+    }
+    if let (Some(channel), Some(v)) = (ch.vibration, &r.vibration) {
+        let (f, w, wd, x) = (
+            r.specific_force_body_m_s2,
+            s.omega_body_rad_s,
+            v.omega_dot_body_rad_s2,
+            v.station_body_m,
+        );
+        let g = v.station_specific_force_m_s2 / G0_M_S2;
+        let values = [
+            v.rotor_azimuth_rad
+                .rem_euclid(std::f64::consts::TAU)
+                .to_degrees(),
+            v.rotor_azimuth_rad,
+            f.x,
+            f.y,
+            f.z,
+            w.x,
+            w.y,
+            w.z,
+            wd.x,
+            wd.y,
+            wd.z,
+            x.x,
+            x.y,
+            x.z,
+            g.x,
+            g.y,
+            g.z,
+        ];
+        log.write_values(channel, t, &values)?;
     }
     for (channel, values) in ch.components.iter().zip(r.telemetry) {
         if let Some(channel) = channel {

@@ -15,13 +15,15 @@
 //! ```
 //!
 //! Later sections (control inputs, events, SAS, damage) are added as new optional tables, so
-//! old scenarios stay valid.
+//! old scenarios stay valid: `[[damage]]` and `[[damage_cases.<name>]]`
+//! ([`crate::damage::spec`]), `[vibration]` ([`crate::vibration::settings`]).
 
 use crate::aircraft::Model;
 use crate::atmosphere::TemperatureSpec;
 use crate::component::BladePitch;
+use crate::damage::{BladeDamage, DamageSpec, compile_all, compile_event_data};
 use crate::dynamics::{EulerAngles, IntegratorKind, RigidBodyState, STANDARD_GRAVITY_M_S2};
-use crate::events::{ActionSpec, EventSet, EventSpec, build_events};
+use crate::events::{Action, Damage, EventSet, EventSpec, build_events};
 use crate::input::{InputError, KeyError, parse_toml};
 use crate::inputs::{InputSchedule, InputSpec, build_inputs};
 use crate::trim::{TrimCondition, TrimError, trim};
@@ -30,8 +32,10 @@ use crate::units::{
     Acceleration, Angle, AngularVelocity, Frequency, Length, Temperature, TemperatureDelta, Time,
     Velocity,
 };
+use crate::vibration::{VibrationSettings, VibrationSpec};
 use nalgebra::Vector3;
 use serde::Deserialize;
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// A scenario file as written.
@@ -71,6 +75,15 @@ pub struct ScenarioSpec {
     /// Whether the aircraft's SAS channels start engaged (default true).
     #[serde(default = "yes")]
     pub sas: bool,
+    /// Blade damage as the run starts ([`crate::damage::spec`]).
+    #[serde(default)]
+    pub damage: Vec<DamageSpec>,
+    /// Named damage cases for the `damage` event action.
+    #[serde(default)]
+    pub damage_cases: BTreeMap<String, Vec<DamageSpec>>,
+    /// Periodic rotor forcing and the `/vibration` channel ([`crate::vibration::settings`]).
+    #[serde(default)]
+    pub vibration: Option<VibrationSpec>,
 }
 
 fn one() -> usize {
@@ -190,6 +203,14 @@ pub struct Scenario {
     pub wind: WindModel,
     /// SAS channels engaged at the start.
     pub sas_engaged: bool,
+    /// Damage the executive applies as the run starts (after the trim; damage before the trim
+    /// is already in `model`).
+    pub damage_at_start: Vec<BladeDamage>,
+    /// Named damage cases for `damage` events.
+    pub damage_cases: BTreeMap<String, Vec<BladeDamage>>,
+    /// Periodic rotor forcing and the vibration channel; `None`: the rotors' revolution-mean
+    /// loads only (the quasi-static flight model).
+    pub vibration: Option<VibrationSettings>,
 }
 
 fn or_zero<T: Copy>(x: Option<T>, si: impl Fn(T) -> f64) -> f64 {
@@ -363,6 +384,9 @@ impl Scenario {
             events: EventSet::new(Vec::new()),
             wind: WindModel::default(),
             sas_engaged: true,
+            damage_at_start: Vec::new(),
+            damage_cases: BTreeMap::new(),
+            vibration: None,
         }
     }
 
@@ -380,7 +404,50 @@ impl Scenario {
                 format!("no aircraft file at {}", aircraft_path.display()),
             ));
         }
-        let model = Model::load(&aircraft_path)?;
+        let mut model = Model::load(&aircraft_path)?;
+        let events_damage = spec.events.iter().any(|e| {
+            e.actions
+                .iter()
+                .any(|a| matches!(a, crate::events::ActionSpec::Damage { .. }))
+        });
+        // Damage makes the run shake: it flies with periodic forcing, [vibration] or not.
+        let vibration = if spec.vibration.is_some() || !spec.damage.is_empty() || events_damage {
+            let settings = spec
+                .vibration
+                .clone()
+                .unwrap_or_default()
+                .build(&model)
+                .map_err(|e| e.within("vibration").in_file(path))?;
+            crate::vibration::prepare_model(&mut model, &settings)
+                .map_err(|e| e.within("vibration").in_file(path))?;
+            Some(settings)
+        } else {
+            None
+        };
+        let (before, after): (Vec<(usize, &DamageSpec)>, Vec<(usize, &DamageSpec)>) = spec
+            .damage
+            .iter()
+            .enumerate()
+            .partition(|(_, d)| d.before_trim);
+        let compile = |entries: &[(usize, &DamageSpec)], model: &Model| {
+            entries
+                .iter()
+                .map(|(i, d)| {
+                    d.compile(model)
+                        .map_err(|e| e.within(&format!("damage[{i}]")).in_file(path))
+                })
+                .collect::<Result<Vec<_>, _>>()
+        };
+        let damage_before_trim = compile(&before, &model)?;
+        crate::damage::apply_in_place(&mut model, &damage_before_trim)
+            .map_err(|e| e.within("damage").in_file(path))?;
+        let damage_at_start = compile(&after, &model)?;
+        let mut damage_cases = BTreeMap::new();
+        for (name, specs) in &spec.damage_cases {
+            let compiled = compile_all(specs, &model)
+                .map_err(|e| e.within(&format!("damage_cases.{name}")).in_file(path))?;
+            damage_cases.insert(name.clone(), compiled);
+        }
         let (initial_state, controls, initial_component_states) = match &spec.initial.trim {
             None => (n.initial_state, n.controls, Vec::new()),
             Some(t) => trimmed_start(&model, t, &n)
@@ -392,16 +459,31 @@ impl Scenario {
         let sas_channels = model.sas.channel_names();
         let events =
             build_events(&spec.events, &known, &sas_channels).map_err(|e| e.in_file(path))?;
-        if let Some(i) = spec.events.iter().position(|e| {
-            e.actions
-                .iter()
-                .any(|a| matches!(a, ActionSpec::Damage { .. }))
-        }) {
-            return Err(InputError::new(
-                path,
-                format!("events[{i}].actions"),
-                "blade damage is not implemented yet (it comes with the damage issue); remove the damage action",
-            ));
+        for (i, event) in events.events().iter().enumerate() {
+            for (j, action) in event.actions.iter().enumerate() {
+                let key = format!("events[{i}].actions[{j}]");
+                match action {
+                    Action::Damage(Damage::Case(name)) if !damage_cases.contains_key(name) => {
+                        return Err(InputError::new(
+                            path,
+                            format!("{key}.case"),
+                            format!(
+                                "no damage case `{name}`; the scenario's [damage_cases] has {}",
+                                if damage_cases.is_empty() {
+                                    "none".to_string()
+                                } else {
+                                    damage_cases.keys().cloned().collect::<Vec<_>>().join(", ")
+                                }
+                            ),
+                        ));
+                    }
+                    Action::Damage(Damage::Data(data)) => {
+                        compile_event_data(data, &model)
+                            .map_err(|e| e.within(&format!("{key}.data")).in_file(path))?;
+                    }
+                    _ => {}
+                }
+            }
         }
         let dryden = match &spec.turbulence {
             Some(t) => Some(
@@ -440,6 +522,9 @@ impl Scenario {
             events,
             wind: WindModel::new(dryden, gusts),
             sas_engaged: spec.sas,
+            damage_at_start,
+            damage_cases,
+            vibration,
         })
     }
 

@@ -6,9 +6,15 @@
 //!    and add their commands;
 //! 3. controls → blade pitch: the actuators follow demand + SAS within travel and rate;
 //! 4. component loads at t: wind (turbulence and gusts), atmosphere, the rotors, then
-//!    everything else; the record of t goes to the sink at the log rate;
+//!    everything else; the record of t goes to the sink at the log rate. **Periodic rotor
+//!    forcing sits here**: in a run with damage or a `[vibration]` table the main rotor
+//!    returns its instantaneous hub load with blade 1 at azimuth Ω t (every blade's root loads
+//!    at its own azimuth, [`crate::rotor::Rotor::hub_load_at`]) instead of its revolution
+//!    mean, so the 1/rev … N/rev forcing reaches the rigid body every step; the station's
+//!    specific force is recorded with it ([`crate::vibration`]);
 //! 5. events are tested on the quantities of t and their actions (SAS engage/disengage,
-//!    inputs, stop) act from the next step;
+//!    inputs, damage, stop) act from the next step (damage replaces the aircraft's main rotor
+//!    by its damaged copy, which the SAS and the pilot's inputs then fly);
 //! 6. rigid body: the summed wrench advances the 6-DOF state (rapier or RK4); component
 //!    states (dynamic inflow) and the turbulence filters advance.
 //!
@@ -25,6 +31,7 @@ use crate::sas::{Measurements, Sas};
 use crate::scenario::Scenario;
 use crate::turbulence::{FlightConditions, WindModel};
 use crate::units::TemperatureDelta;
+use crate::vibration::{VibrationSample, VibrationSettings, station_specific_force};
 use nalgebra::Vector3;
 use std::fmt;
 
@@ -58,6 +65,9 @@ pub struct StepRecord<'a> {
     pub wind: &'a [f64],
     /// Names of the events that fired at this instant.
     pub events_fired: &'a [String],
+    /// The rotor azimuth and the station's specific force, in runs with periodic rotor
+    /// forcing ([`crate::vibration`]); `None` otherwise.
+    pub vibration: Option<VibrationSample>,
 }
 
 /// Air-relative velocity magnitude (m/s), angle of attack atan2(w, u) and sideslip asin(v/V)
@@ -188,6 +198,12 @@ impl std::error::Error for RunError {}
 /// A running simulation.
 pub struct Simulation<'m> {
     model: &'m Model,
+    /// The aircraft as damage has left it, once a damage event fired (or damage at the start);
+    /// it replaces `model` from then on.
+    damaged: Option<Box<Model>>,
+    /// Periodic rotor forcing: its settings and the main rotor's speed Ω (blade 1 at Ω t).
+    vibration: Option<(VibrationSettings, f64)>,
+    damage_cases: &'m std::collections::BTreeMap<String, Vec<crate::damage::BladeDamage>>,
     mass: MassProperties,
     gravity_m_s2: f64,
     temperature: TemperatureSpec,
@@ -283,8 +299,30 @@ impl<'m> Simulation<'m> {
                 reason: e.to_string(),
             })?;
         }
+        let damaged = if scenario.damage_at_start.is_empty() {
+            None
+        } else {
+            let m = crate::damage::damaged_copy(model, &scenario.damage_at_start).map_err(|e| {
+                RunError::Diverged {
+                    time_s: 0.0,
+                    reason: format!("damage at the start: {}: {}", e.key, e.message),
+                }
+            })?;
+            Some(Box::new(m))
+        };
+        let vibration = scenario.vibration.map(|v| {
+            let omega = model
+                .components
+                .iter()
+                .find_map(|c| c.as_main_rotor())
+                .map_or(0.0, |m| m.rotor().data().rotor_speed_rad_s);
+            (v, omega)
+        });
         Ok(Self {
             model,
+            damaged,
+            vibration,
+            damage_cases: &scenario.damage_cases,
             trim_controls: scenario.controls,
             inputs: scenario.inputs.clone(),
             pilot_demand: scenario.controls,
@@ -328,6 +366,16 @@ impl<'m> Simulation<'m> {
 
     /// Loads at the current state and controls, with telemetry; the record of this instant
     /// when asked; and the events due on its quantities.
+    /// The aircraft flying now: damaged, once damage has come.
+    pub fn model(&self) -> &Model {
+        self.damaged.as_deref().unwrap_or(self.model)
+    }
+
+    /// Blade-1 azimuth of the main rotor at time `t_s` with periodic forcing, rad.
+    fn rotor_azimuth_rad(&self, t_s: f64) -> Option<f64> {
+        self.vibration.map(|(_, omega)| omega * t_s)
+    }
+
     fn evaluate_now(
         &mut self,
         record: bool,
@@ -343,8 +391,30 @@ impl<'m> Simulation<'m> {
             rotor_wake: None,
             states: &self.component_states,
         };
-        let wrench = self.model.loads(&input, Some(&mut self.telemetry));
+        let azimuth = self.rotor_azimuth_rad(self.time_s);
+        let model = self.damaged.as_deref().unwrap_or(self.model);
+        // 4: the loads; with periodic forcing the main rotor's are its instantaneous hub load
+        // at the current azimuth instead of the revolution mean.
+        let wrench = match azimuth {
+            Some(psi) => model.loads_at_azimuth(&input, psi, Some(&mut self.telemetry)),
+            None => model.loads(&input, Some(&mut self.telemetry)),
+        };
         let d = derivative(&self.mass, &self.state, &wrench, self.gravity_m_s2);
+        let specific_force_body_m_s2 = wrench.force_n / self.mass.mass_kg;
+        let vibration = match (self.vibration, azimuth) {
+            (Some((settings, _)), Some(psi)) => Some(VibrationSample {
+                rotor_azimuth_rad: psi,
+                omega_dot_body_rad_s2: d.omega_dot_body_rad_s2,
+                station_body_m: settings.station_body_m,
+                station_specific_force_m_s2: station_specific_force(
+                    &specific_force_body_m_s2,
+                    &self.state.omega_body_rad_s,
+                    &d.omega_dot_body_rad_s2,
+                    &settings.station_body_m,
+                ),
+            }),
+            _ => None,
+        };
         self.last_velocity_dot_m_s2 = d.velocity_dot_body_m_s2;
         self.last_omega_dot_rad_s2 = d.omega_dot_body_rad_s2;
         let has_conditions = !self.events.events().is_empty();
@@ -371,7 +441,7 @@ impl<'m> Simulation<'m> {
                     .state
                     .omega_body_rad_s
                     .cross(&self.state.velocity_body_m_s),
-            specific_force_body_m_s2: wrench.force_n / self.mass.mass_kg,
+            specific_force_body_m_s2,
             telemetry: &self.telemetry,
             component_states: &self.component_states,
             pilot_demand: &self.pilot_demand,
@@ -379,6 +449,7 @@ impl<'m> Simulation<'m> {
             actuators: &self.actuator_telemetry,
             wind: &self.wind_telemetry,
             events_fired: &self.events_fired,
+            vibration,
         };
         if has_conditions {
             quantity_values(&r, &mut self.quantities);
@@ -414,10 +485,35 @@ impl<'m> Simulation<'m> {
                 Action::Stop { reason } => {
                     self.stop_requested = Some(reason.unwrap_or_else(|| "stop event".into()));
                 }
-                // Rejected when the scenario is loaded (damage comes with its own issue).
-                Action::Damage(_) => {}
+                Action::Damage(damage) => self.damage(&damage)?,
             }
         }
+        Ok(())
+    }
+
+    /// Damages the aircraft flying now (a `damage` event): a named case or an event's data,
+    /// checked when the scenario was loaded.
+    fn damage(&mut self, damage: &crate::events::Damage) -> Result<(), RunError> {
+        let failed = |what: &str, e: crate::input::KeyError| RunError::Diverged {
+            time_s: self.time_s,
+            reason: format!("damage {what}: {}: {}", e.key, e.message),
+        };
+        let current = self.model();
+        let list = match damage {
+            crate::events::Damage::Case(name) => {
+                self.damage_cases.get(name).cloned().ok_or_else(|| {
+                    failed(
+                        "case",
+                        crate::input::KeyError::new(name.clone(), "no such case"),
+                    )
+                })?
+            }
+            crate::events::Damage::Data(data) => vec![
+                crate::damage::compile_event_data(data, current).map_err(|e| failed("data", e))?,
+            ],
+        };
+        let next = crate::damage::damaged_copy(current, &list).map_err(|e| failed("", e))?;
+        self.damaged = Some(Box::new(next));
         Ok(())
     }
 
@@ -452,13 +548,14 @@ impl<'m> Simulation<'m> {
         // The component states are held at their start values through the rigid-body step and
         // advanced afterwards with the rigid body held at its start (Lie splitting): first
         // order in the coupling, like rapier itself, and exact for models without states.
-        let (t0, model, temperature, controls, wind) = (
+        let (t0, temperature, controls, wind) = (
             self.time_s,
-            self.model,
             self.temperature,
             self.controls,
             self.wind_ned_m_s,
         );
+        let model = self.damaged.as_deref().unwrap_or(self.model);
+        let omega_forcing = self.vibration.map(|(_, omega)| omega);
         let component_states = &self.component_states;
         let mut air_error = None;
         let mut loads = |s: &RigidBodyState, offset_s: f64| -> Wrench {
@@ -481,7 +578,10 @@ impl<'m> Simulation<'m> {
                 rotor_wake: None,
                 states: component_states,
             };
-            model.loads(&input, None)
+            match omega_forcing {
+                Some(omega) => model.loads_at_azimuth(&input, omega * (t0 + offset_s), None),
+                None => model.loads(&input, None),
+            }
         };
         let mut next = self.state;
         let integrated = self.integrator.step(&mut next, &mut loads);
@@ -520,7 +620,7 @@ impl<'m> Simulation<'m> {
                 rotor_wake: None,
                 states: x,
             };
-            self.model.state_derivative(&input, out);
+            self.model().state_derivative(&input, out);
         };
         let h = self.dt_s;
         let (mut k1, mut k2, mut k3, mut k4) =

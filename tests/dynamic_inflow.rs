@@ -35,6 +35,7 @@ fn rotor(dynamic: bool) -> MainRotor {
         tip_loss_factor: TIP_LOSS,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     };
     let mut data =
         RotorData::identical_blades(BLADES, blade, OMEGA_RAD_S, Orientation::shaft_forward(0.0));

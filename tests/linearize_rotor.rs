@@ -28,6 +28,7 @@ fn rotor(dynamic: bool, tolerance: f64) -> MainRotor {
         tip_loss_factor: 0.97,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     };
     let mut data = RotorData::identical_blades(4, blade, 27.0, Orientation::shaft_forward(0.0));
     data.hub_position_body_m = Vector3::new(0.0, 0.0, -1.5);

@@ -19,6 +19,7 @@ fn blade() -> Blade {
         tip_loss_factor: 0.97,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     }
 }
 

@@ -54,6 +54,7 @@ fn rotor(model: SectionModel, harmonics: usize, tip_loss: f64) -> Rotor {
         tip_loss_factor: tip_loss,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     };
     let mut data =
         RotorData::identical_blades(BLADES, blade, OMEGA, Orientation::shaft_forward(0.0));

@@ -35,6 +35,7 @@ fn blade(radius: f64, chord: f64, lock: f64, hinge: f64) -> Blade {
         tip_loss_factor: 0.97,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     }
 }
 

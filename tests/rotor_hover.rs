@@ -49,6 +49,7 @@ fn sample_rotor(ground: Option<GroundEffect>) -> Rotor {
         tip_loss_factor: 0.97,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     };
     let mut data = RotorData::identical_blades(
         2,

@@ -31,6 +31,7 @@ fn rotor(hinge: f64, spring: f64) -> Rotor {
         tip_loss_factor: 0.97,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     };
     let mut d = RotorData::identical_blades(4, blade, OMEGA, Orientation::shaft_forward(0.0));
     d.solver.tolerance = 1e-10;

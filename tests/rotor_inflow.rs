@@ -114,6 +114,7 @@ fn rotor() -> Rotor {
         tip_loss_factor: 0.97,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     };
     Rotor::new(RotorData::identical_blades(
         4,

@@ -35,6 +35,7 @@ fn uh60(q: Quadrature, harmonics: usize) -> Rotor {
         tip_loss_factor: 0.97,
         precone_rad: 0.0,
         pitch_offset_rad: 0.0,
+        torsion: None,
     };
     let mut d = RotorData::identical_blades(
         4,

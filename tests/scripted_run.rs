@@ -154,7 +154,7 @@ fn events_stop_the_run_and_engage_the_sas() {
 }
 
 #[test]
-fn unknown_event_quantity_and_damage_action_are_input_errors() {
+fn unknown_event_quantity_and_damage_case_are_input_errors() {
     let dir = tempfile::tempdir().unwrap();
     let path = write(
         dir.path(),
@@ -175,7 +175,7 @@ fn unknown_event_quantity_and_damage_action_are_input_errors() {
     );
     let err = Scenario::load(&path).unwrap_err();
     assert!(
-        err.key.starts_with("events[0]") && err.message.contains("not implemented"),
+        err.key == "events[0].actions[0].case" && err.message.contains("tip_loss"),
         "{err}"
     );
 }

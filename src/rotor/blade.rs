@@ -45,6 +45,79 @@ pub struct Blade {
     pub precone_rad: f64,
     /// Pitch added to the control pitch of this blade only (mis-rigging, damage), rad.
     pub pitch_offset_rad: f64,
+    /// Elastic torsion about the elastic axis, when its data is given (RTVIB §3: "the dynamic
+    /// blade equations of motion in torsion have the same form as that for flap"); `None`: a
+    /// blade rigid in pitch.
+    pub torsion: Option<BladeTorsion>,
+}
+
+/// One blade's torsion: a blade rigid along its span turning about its elastic axis against a
+/// root spring, with the section pitching moment c_m = c_m0 + c_mα α + c_mα² α² about the
+/// quarter chord (RTVIB eqs. 25-28) and the moment of the quarter-chord force about the
+/// elastic axis (RTVIB eqs. 30-31). The elastic pitch θ_e is uniform along the span and adds
+/// to the control pitch.
+///
+/// Equation of motion (RTVIB §3 states only that it has the form of the flap equation (33);
+/// the stiffness is taken from RTVIB's input WN, the first torsion frequency per rev, as
+/// K_θ = I_θ (WN Ω)², notes/rtvib.md §2.6):
+///
+/// I_θ θ̈_e + I_θ (ν_θ Ω)² θ_e = M_ea(ψ),
+///
+/// with M_ea = ∫ [½ρc²W² c_m(α) − x_ac F_n] dr, nose-up positive, F_n the section force
+/// normal to the disc plane and x_ac the distance of the aerodynamic centre behind the elastic
+/// axis (RTVIB's CB = c/4 − PA + e_a).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BladeTorsion {
+    /// First torsion natural frequency over the rotor speed, ν_θ = ω_θ/Ω (RTVIB WN).
+    pub frequency_per_rev: f64,
+    /// Pitch inertia about the elastic axis I_θ, kg·m² (RTVIB ITH).
+    pub pitch_inertia_kg_m2: f64,
+    /// [c_m0, c_mα (per rad), c_mα² (per rad²)] about the quarter chord (RTVIB CM, A1, Q).
+    pub moment_coefficients: [f64; 3],
+    /// x_ac: chordwise distance of the aerodynamic centre (quarter chord) behind the elastic
+    /// axis, m (RTVIB's CB; 0 for the UH-60A example, notes/rtvib.md §2.5).
+    pub aerodynamic_centre_aft_m: f64,
+}
+
+impl BladeTorsion {
+    /// Root spring K_θ = I_θ (ν_θ Ω)², N·m/rad.
+    pub fn stiffness_nm_per_rad(&self, rotor_speed_rad_s: f64) -> f64 {
+        self.pitch_inertia_kg_m2 * (self.frequency_per_rev * rotor_speed_rad_s).powi(2)
+    }
+
+    /// Keys relative to the blade.
+    pub fn validate(&self, chord_m: f64) -> Result<(), KeyError> {
+        if !(self.frequency_per_rev.is_finite() && self.frequency_per_rev > 0.0) {
+            return Err(KeyError::new(
+                "torsion_frequency",
+                format!("must be positive, got {} /rev", self.frequency_per_rev),
+            ));
+        }
+        if !(self.pitch_inertia_kg_m2.is_finite() && self.pitch_inertia_kg_m2 > 0.0) {
+            return Err(KeyError::new(
+                "pitch_inertia",
+                format!("must be positive, got {} kg·m²", self.pitch_inertia_kg_m2),
+            ));
+        }
+        if let Some(i) = self.moment_coefficients.iter().position(|c| !c.is_finite()) {
+            return Err(KeyError::new(
+                format!("pitching_moment[{i}]"),
+                "must be a finite number",
+            ));
+        }
+        if !(self.aerodynamic_centre_aft_m.is_finite()
+            && self.aerodynamic_centre_aft_m.abs() < chord_m)
+        {
+            return Err(KeyError::new(
+                "elastic_axis",
+                format!(
+                    "puts the aerodynamic centre {} m from the elastic axis, more than a chord ({} m)",
+                    self.aerodynamic_centre_aft_m, chord_m
+                ),
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// Mass moments about the hinge from a piecewise-linear mass distribution.
@@ -253,6 +326,9 @@ impl Blade {
                     self.mass_kg * self.flap_inertia_kg_m2
                 ),
             ));
+        }
+        if let Some(t) = &self.torsion {
+            t.validate(self.chord_m)?;
         }
         self.airfoil.validate().map_err(|e| e.within("airfoil"))
     }

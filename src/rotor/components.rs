@@ -106,8 +106,22 @@ impl MainRotor {
         &self.rotor
     }
 
+    /// The same component (name, inflow model) on other rotor data: a damaged blade, more
+    /// flap harmonics.
+    pub fn with_data(&self, data: RotorData) -> Result<Self, KeyError> {
+        Ok(Self {
+            name: self.name.clone(),
+            rotor: Rotor::new(data)?,
+            dynamic_inflow: self.dynamic_inflow,
+        })
+    }
+
     /// The solution for this input: with the input's inflow states when it carries them,
-    /// with momentum inflow otherwise.
+    /// with momentum inflow otherwise (what [`Component::loads`] flies with).
+    pub fn solution(&self, input: &ComponentInput) -> RotorSolution {
+        self.solve_for(input)
+    }
+
     fn solve_for(&self, input: &ComponentInput) -> RotorSolution {
         match input.states {
             [lambda0, lambda_sin, lambda_cos] if self.dynamic_inflow => self.evaluate_with_inflow(
@@ -231,6 +245,22 @@ impl Component for MainRotor {
         let s = self.solve_for(input);
         push_telemetry(&self.rotor, &s, input.controls.collective_rad, telemetry);
         (self.rotor.wrench_at_cg(&s), Some(wake_of(&s)))
+    }
+    /// The instantaneous hub load with blade 1 at `rotor_azimuth_rad`; the telemetry and the
+    /// wake are those of the revolution mean, as in [`Component::loads_and_wake`].
+    fn loads_at_azimuth(
+        &self,
+        input: &ComponentInput,
+        rotor_azimuth_rad: f64,
+        telemetry: &mut Vec<f64>,
+    ) -> (Wrench, Option<RotorWake>) {
+        let s = self.solve_for(input);
+        push_telemetry(&self.rotor, &s, input.controls.collective_rad, telemetry);
+        let hub = self.rotor.hub_load_at(&s, rotor_azimuth_rad);
+        (self.rotor.hub_wrench_at_cg(&hub), Some(wake_of(&s)))
+    }
+    fn as_main_rotor(&self) -> Option<&MainRotor> {
+        Some(self)
     }
 }
 

@@ -155,6 +155,12 @@ pub struct RotorData {
     pub quadrature: Quadrature,
     pub solver: SolverSettings,
     pub ground_effect: Option<GroundEffect>,
+    /// Whether the in-plane centrifugal forces of blades of unequal mass reach the hub (true,
+    /// the physics). False computes each blade's centrifugal force Ω²(e M + S_β cos β) with the
+    /// rotor's mean M and S_β instead of its own, which removes the mass-imbalance force of a
+    /// damaged blade and leaves the aerodynamic and flap-inertia forcing: RTVIB's model, which
+    /// has no such term (seed 001; notes/rtvib.md §8.3). Identical blades are unaffected.
+    pub mass_imbalance: bool,
 }
 
 /// Most blades that may differ from one another (identical blades are solved once).
@@ -182,6 +188,7 @@ impl RotorData {
             quadrature: Quadrature::default(),
             solver: SolverSettings::default(),
             ground_effect: None,
+            mass_imbalance: true,
         }
     }
 

@@ -192,6 +192,10 @@ pub(crate) fn integrate_span(
 /// replaces the flap component of the aerodynamic-plus-inertial moment (they are equal when the
 /// flap equation holds; using the spring value keeps a hinged rotor's hub moment exactly zero
 /// about the hinge axis whatever the harmonic truncation).
+///
+/// `centrifugal_correction` = (ΔM, ΔS_β) is added to the blade's mass and first moment in its
+/// centrifugal force Ω²(e M + S_β cos β) e_r only (zero for the physical rotor; see
+/// [`super::RotorData::mass_imbalance`]).
 pub(crate) fn hub_load(
     blade: &Blade,
     cond: &Conditions,
@@ -199,6 +203,7 @@ pub(crate) fn hub_load(
     sin_psi: f64,
     flap: Flap,
     sums: &SpanSums,
+    centrifugal_correction: [f64; 2],
 ) -> (Vector3<f64>, Vector3<f64>) {
     let omega = cond.rotor_speed_rad_s;
     let e = blade.hinge_offset_m;
@@ -237,7 +242,8 @@ pub(crate) fn hub_load(
         blade.flap_first_moment_kg_m,
         blade.flap_inertia_kg_m2,
     );
-    let force_inertia = -(acc0 * m + acc1 * s1);
+    let [dm, ds] = centrifugal_correction;
+    let force_inertia = -(acc0 * m + acc1 * s1) + er * (omega * omega * (e * dm + cb * ds));
     let moment_hinge_inertia = -br.cross(&(acc0 * s1 + acc1 * i2));
 
     let hinge_axis = -et;

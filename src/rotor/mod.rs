@@ -27,7 +27,7 @@ pub mod solver;
 pub mod spec;
 
 pub use airfoil::{Airfoil, AirfoilTable, LinearAirfoil, SectionCoefficients};
-pub use blade::{Blade, BladeMassMoments, DEFAULT_TIP_LOSS_FACTOR};
+pub use blade::{Blade, BladeMassMoments, BladeTorsion, DEFAULT_TIP_LOSS_FACTOR};
 pub use components::{MainRotor, PITT_PETERS_STATES, ROTOR_TELEMETRY, TailRotor, wake_of};
 pub use data::{
     GroundEffect, MAX_DISTINCT_BLADES, MAX_FLAP_HARMONICS, Orientation, Quadrature, Rotation,

@@ -72,6 +72,9 @@ struct DistinctBlade {
     blade: Blade,
     multiplicity: usize,
     stations: Vec<Station>,
+    /// (ΔM, ΔS_β) added to the blade's own in its centrifugal force: zero with
+    /// [`RotorData::mass_imbalance`], the rotor mean minus its own without.
+    centrifugal_correction: [f64; 2],
 }
 
 /// A validated rotor with its quadrature tables. Pure: evaluation takes `&self` and allocates
@@ -121,7 +124,24 @@ impl Rotor {
                     blade: b.clone(),
                     multiplicity: 1,
                     stations: stations(b, &data, disc_radius_m),
+                    centrifugal_correction: [0.0; 2],
                 });
+            }
+        }
+        if !data.mass_imbalance {
+            let n = data.blades.len() as f64;
+            let mean_mass = data.blades.iter().map(|b| b.mass_kg).sum::<f64>() / n;
+            let mean_first = data
+                .blades
+                .iter()
+                .map(|b| b.flap_first_moment_kg_m)
+                .sum::<f64>()
+                / n;
+            for d in &mut distinct {
+                d.centrifugal_correction = [
+                    mean_mass - d.blade.mass_kg,
+                    mean_first - d.blade.flap_first_moment_kg_m,
+                ];
             }
         }
         let n = data.quadrature.azimuth_points;
@@ -190,9 +210,15 @@ impl Rotor {
     /// The steady hub load transferred to the c.g. in body axes: F_b = Cᵀ F_r,
     /// M_b = Cᵀ M_r + r_hub × F_b (handbook §4 (d)-(f)).
     pub fn wrench_at_cg(&self, solution: &RotorSolution) -> Wrench {
+        self.hub_wrench_at_cg(&solution.hub)
+    }
+
+    /// A hub load (rotor frame, about the hub centre) transferred to the c.g. in body axes, as
+    /// [`Rotor::wrench_at_cg`]: for the instantaneous loads of [`Rotor::hub_load_at`].
+    pub fn hub_wrench_at_cg(&self, hub: &HubLoad) -> Wrench {
         let ct = self.body_to_rotor.transpose();
-        let force_n = ct * solution.hub.force_n;
-        let moment_nm = ct * solution.hub.moment_nm + self.data.hub_position_body_m.cross(&force_n);
+        let force_n = ct * hub.force_n;
+        let moment_nm = ct * hub.moment_nm + self.data.hub_position_body_m.cross(&force_n);
         Wrench { force_n, moment_nm }
     }
 
@@ -242,7 +268,15 @@ impl Rotor {
         };
         let (s, c) = azimuth_rad.sin_cos();
         let sums = integrate_span(&d.blade, &d.stations, &solution.conditions, c, s, f);
-        let (force_n, moment_nm) = hub_load(&d.blade, &solution.conditions, c, s, f, &sums);
+        let (force_n, moment_nm) = hub_load(
+            &d.blade,
+            &solution.conditions,
+            c,
+            s,
+            f,
+            &sums,
+            d.centrifugal_correction,
+        );
         Some(self.mirror_load(HubLoad { force_n, moment_nm }))
     }
 
@@ -582,7 +616,7 @@ impl Rotor {
             }
             out.lift_moment_sin_nm += inv_n * sums.lift_moment_nm * s1;
             out.lift_moment_cos_nm += inv_n * sums.lift_moment_nm * c1;
-            let (force, moment) = hub_load(b, cond, c1, s1, f, &sums);
+            let (force, moment) = hub_load(b, cond, c1, s1, f, &sums, d.centrifugal_correction);
             out.hub.force_n += force * inv_n;
             out.hub.moment_nm += moment * inv_n;
         }

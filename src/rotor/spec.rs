@@ -383,6 +383,7 @@ impl RotorSpec {
                 // NED down coordinate of the plane: altitude h is at down = −h.
                 ground_down_m: -g.ground_elevation.si(),
             }),
+            mass_imbalance: true,
         })
     }
 

@@ -12,7 +12,7 @@ use super::airfoil::AirfoilSpec;
 use super::quantities::{RotationalDamping, RotationalStiffness};
 use crate::input::KeyError;
 use crate::rotor::DEFAULT_TIP_LOSS_FACTOR;
-use crate::rotor::blade::Blade;
+use crate::rotor::blade::{Blade, BladeTorsion};
 use crate::units::{Angle, Density, FirstMassMoment, Length, Mass, MomentOfInertia, TwistRate};
 use serde::Deserialize;
 
@@ -92,6 +92,21 @@ pub struct BladeSpec {
     /// Pitch added to this blade only (mis-rigging, damage; default 0).
     #[serde(default)]
     pub pitch_offset: Option<Angle>,
+    /// First torsion natural frequency over the rotor speed (RTVIB WN, e.g. 3.728); with
+    /// `pitch_inertia` it makes the blade elastic in torsion ([`BladeTorsion`]). Default: rigid.
+    #[serde(default)]
+    pub torsion_frequency: Option<f64>,
+    /// Pitch inertia about the elastic axis (RTVIB ITH, `"0.865 lb*s^2*ft"`).
+    #[serde(default)]
+    pub pitch_inertia: Option<MomentOfInertia>,
+    /// Section pitching moment about the quarter chord, [c_m0, c_mα, c_mα²], α in rad (RTVIB
+    /// CM, A1, Q: [-0.04, -0.08, 0]); one to three coefficients, default 0. Needs torsion.
+    #[serde(default)]
+    pub pitching_moment: Option<Vec<f64>>,
+    /// Chordwise position of the elastic axis behind the leading edge (RTVIB EA; default the
+    /// quarter chord, where the section lift acts). Needs torsion.
+    #[serde(default)]
+    pub elastic_axis: Option<Length>,
 }
 
 /// The rotor-level facts a blade needs to be resolved.
@@ -412,6 +427,8 @@ pub(crate) fn resolve_blade(
         }
     };
 
+    let torsion = resolve_torsion(&layers, chord_m, &mut note)?;
+
     let blade = Blade {
         tip_radius_m: radius_m,
         root_cutout_m,
@@ -427,10 +444,77 @@ pub(crate) fn resolve_blade(
         tip_loss_factor: tip_loss.unwrap_or(DEFAULT_TIP_LOSS_FACTOR),
         precone_rad: precone.map_or(0.0, Angle::si),
         pitch_offset_rad: pitch_offset.map_or(0.0, Angle::si),
+        torsion,
     };
     blade.validate().map_err(|e| KeyError {
         key: provenance.key_for(&e.key),
         message: e.message,
     })?;
     Ok(blade)
+}
+
+/// The blade's torsion data: `torsion_frequency` and `pitch_inertia` together make it elastic
+/// in torsion; `pitching_moment` and `elastic_axis` only act through torsion.
+fn resolve_torsion(
+    layers: &Layered,
+    chord_m: f64,
+    note: &mut impl FnMut(&'static str, String),
+) -> Result<Option<BladeTorsion>, KeyError> {
+    let (frequency, fo) = layers.get(|b| &b.torsion_frequency);
+    let (inertia, io) = layers.get(|b| &b.pitch_inertia);
+    let (moment, mo) = layers.get(|b| &b.pitching_moment);
+    let (axis, ao) = layers.get(|b| &b.elastic_axis);
+    let (frequency, inertia) = match (frequency, inertia) {
+        (Some(f), Some(i)) => (f, i.si()),
+        (None, None) => {
+            let stray = [
+                (moment.is_some(), mo.key("pitching_moment")),
+                (axis.is_some(), ao.key("elastic_axis")),
+            ];
+            if let Some((_, key)) = stray.into_iter().find(|(given, _)| *given) {
+                return Err(KeyError::new(
+                    key,
+                    "acts only through blade torsion: give `torsion_frequency` and \
+                     `pitch_inertia` as well",
+                ));
+            }
+            return Ok(None);
+        }
+        (Some(_), None) => {
+            return Err(KeyError::new(
+                io.key("pitch_inertia"),
+                "is missing: a blade elastic in torsion (`torsion_frequency` given) needs it",
+            ));
+        }
+        (None, Some(_)) => {
+            return Err(KeyError::new(
+                fo.key("torsion_frequency"),
+                "is missing: a blade elastic in torsion (`pitch_inertia` given) needs it",
+            ));
+        }
+    };
+    note("torsion_frequency", fo.key("torsion_frequency"));
+    note("pitch_inertia", io.key("pitch_inertia"));
+    note("pitching_moment", mo.key("pitching_moment"));
+    note("elastic_axis", ao.key("elastic_axis"));
+    let mut moment_coefficients = [0.0; 3];
+    if let Some(c) = moment {
+        if c.is_empty() || c.len() > 3 {
+            return Err(KeyError::new(
+                mo.key("pitching_moment"),
+                format!(
+                    "must hold one to three coefficients [c_m0, c_mα, c_mα²], got {}",
+                    c.len()
+                ),
+            ));
+        }
+        moment_coefficients[..c.len()].copy_from_slice(&c);
+    }
+    let elastic_axis_m = axis.map_or(0.25 * chord_m, Length::si);
+    Ok(Some(BladeTorsion {
+        frequency_per_rev: frequency,
+        pitch_inertia_kg_m2: inertia,
+        moment_coefficients,
+        aerodynamic_centre_aft_m: 0.25 * chord_m - elastic_axis_m,
+    }))
 }

@@ -1,0 +1,89 @@
+//! Vibration from the harmonic solution directly: the fixed-frame harmonics of the main
+//! rotors' hub loads at one flight state, through the linear rigid-body transfer.
+
+use super::VibrationError;
+use super::station::station_response;
+use super::table::{HARMONICS, HarmonicComponents, VibrationTable};
+use crate::aircraft::Model;
+use crate::component::{ComponentInput, Wrench};
+use crate::units::G0_M_S2;
+use nalgebra::Vector3;
+use std::f64::consts::TAU;
+
+/// Azimuth samples per revolution for the discrete Fourier transform of the hub loads. The
+/// fixed-frame load of blades solved with K ≤ 6 harmonics carries products of them up to a
+/// few tens per rev; n/rev (n ≤ 8) is aliased only by 120 ± n, far above anything the
+/// blade-element products hold with weight.
+const AZIMUTH_SAMPLES: usize = 120;
+
+/// Harmonics n = 1 … 8 of the main rotors' instantaneous load about the c.g. in body axes
+/// (blade-1 azimuth ψ: load ∋ cos nψ · `.0` + sin nψ · `.1`), at the flight state of `input`
+/// (whose `states` are the whole model's component states, or empty).
+pub fn hub_load_harmonics(
+    model: &Model,
+    input: &ComponentInput,
+) -> Result<[(Wrench, Wrench); HARMONICS], VibrationError> {
+    let mut out = [(Wrench::ZERO, Wrench::ZERO); HARMONICS];
+    let mut offset = 0;
+    let mut found = false;
+    for c in &model.components {
+        let n_states = c.state_count();
+        let states = if input.states.is_empty() {
+            &[][..]
+        } else {
+            &input.states[offset..offset + n_states]
+        };
+        offset += n_states;
+        let Some(main) = c.as_main_rotor() else {
+            continue;
+        };
+        found = true;
+        let own = ComponentInput {
+            states,
+            rotor_wake: None,
+            ..*input
+        };
+        let solution = main.solution(&own);
+        let rotor = main.rotor();
+        for k in 0..AZIMUTH_SAMPLES {
+            let psi = TAU * k as f64 / AZIMUTH_SAMPLES as f64;
+            let w = rotor.hub_wrench_at_cg(&rotor.hub_load_at(&solution, psi));
+            for (n, (cos, sin)) in out.iter_mut().enumerate() {
+                let (s, c) = ((n + 1) as f64 * psi).sin_cos();
+                let weight = 2.0 / AZIMUTH_SAMPLES as f64;
+                cos.force_n += w.force_n * (weight * c);
+                cos.moment_nm += w.moment_nm * (weight * c);
+                sin.force_n += w.force_n * (weight * s);
+                sin.moment_nm += w.moment_nm * (weight * s);
+            }
+        }
+    }
+    if found {
+        Ok(out)
+    } else {
+        Err(VibrationError::NoRotor)
+    }
+}
+
+/// The vibration table at `station_body_m` from the harmonic solution at the flight state of
+/// `input`: each harmonic of [`hub_load_harmonics`] through [`station_response`] with the
+/// model's mass and inertia. No airframe motion feeds back into the loads; the time-domain run
+/// has it (`tests/damage_vibration.rs` compares the two).
+pub fn harmonic_vibration(
+    model: &Model,
+    input: &ComponentInput,
+    station_body_m: Vector3<f64>,
+) -> Result<VibrationTable, VibrationError> {
+    let loads = hub_load_harmonics(model, input)?;
+    let mut harmonics = [HarmonicComponents::default(); HARMONICS];
+    for (h, (cos, sin)) in harmonics.iter_mut().zip(&loads) {
+        h.cos_g = station_response(&model.mass, cos, &station_body_m) / G0_M_S2;
+        h.sin_g = station_response(&model.mass, sin, &station_body_m) / G0_M_S2;
+    }
+    Ok(VibrationTable {
+        station_body_m,
+        harmonics,
+        source: "harmonic solution: the hub-load harmonics through the linear rigid-body transfer"
+            .into(),
+    })
+}

@@ -1,0 +1,94 @@
+//! The scenario's `[vibration]` table: periodic rotor forcing in the run, and where and how the
+//! vibration is taken.
+//!
+//! ```toml
+//! [vibration]
+//! station = { station = "207.2 in", butt_line = "-20 in", water_line = "215.0 in" }
+//! harmonics = 6             # flap (and torsion) harmonics K of every main-rotor blade
+//! mass_imbalance = true     # centrifugal force of blades of unequal mass (false: RTVIB's model)
+//! ```
+//!
+//! A scenario with damage flies with periodic forcing whether or not it has the table (then
+//! with the defaults).
+
+use crate::aircraft::Model;
+use crate::geometry::PositionSpec;
+use crate::input::KeyError;
+use crate::rotor::MAX_FLAP_HARMONICS;
+use nalgebra::Vector3;
+use serde::Deserialize;
+
+/// RTVIB's harmonic loops run I = 1 … 6 (seed 001 §A-4).
+pub const DEFAULT_HARMONICS: usize = 6;
+
+/// Azimuth points of the main rotor's harmonic balance with forcing: 8 per harmonic kept
+/// (K = 6: 56). The harmonic-balance integrals carry products of the solved harmonics with
+/// the 1/rev and 2/rev of the free stream; with 56 points the UH-60A's 4/rev vertical shear
+/// at 160 kt is within 0.1 % of its value with 120 points (`tests/damage_forcing.rs`).
+pub const AZIMUTH_POINTS_PER_HARMONIC: usize = 8;
+
+/// The `[vibration]` table as written.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VibrationSpec {
+    /// Where vibration is logged: default the aircraft's `cockpit`, else the c.g.
+    #[serde(default)]
+    pub station: Option<PositionSpec>,
+    /// Flap (and torsion) harmonics K, 1 … 6 (default 6).
+    #[serde(default)]
+    pub harmonics: Option<usize>,
+    /// Whether blades of unequal mass shake the hub centrifugally (default true).
+    #[serde(default)]
+    pub mass_imbalance: Option<bool>,
+}
+
+/// Validated vibration settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VibrationSettings {
+    /// The station, body axes relative to the c.g., m.
+    pub station_body_m: Vector3<f64>,
+    pub harmonics: usize,
+    pub mass_imbalance: bool,
+}
+
+impl VibrationSpec {
+    /// Validates against the aircraft (its frame for a station given by station/butt
+    /// line/water line, its cockpit as the default); keys relative to the table.
+    pub fn build(&self, model: &Model) -> Result<VibrationSettings, KeyError> {
+        let station_body_m = match &self.station {
+            Some(p) => model.frame.body_position_m("station", p)?,
+            None => model.cockpit_body_m.unwrap_or_else(Vector3::zeros),
+        };
+        let harmonics = self.harmonics.unwrap_or(DEFAULT_HARMONICS);
+        if !(1..=MAX_FLAP_HARMONICS).contains(&harmonics) {
+            return Err(KeyError::new(
+                "harmonics",
+                format!("must lie in 1 … {MAX_FLAP_HARMONICS}, got {harmonics}"),
+            ));
+        }
+        Ok(VibrationSettings {
+            station_body_m,
+            harmonics,
+            mass_imbalance: self.mass_imbalance.unwrap_or(true),
+        })
+    }
+}
+
+/// Rebuilds every main rotor of `model` with `settings.harmonics` harmonics (and at least
+/// [`AZIMUTH_POINTS_PER_HARMONIC`] azimuth points per harmonic) and the mass-imbalance switch.
+pub fn prepare_model(model: &mut Model, settings: &VibrationSettings) -> Result<(), KeyError> {
+    for slot in model.components.iter_mut() {
+        let Some(main) = slot.as_main_rotor() else {
+            continue;
+        };
+        let mut data = main.rotor().data().clone();
+        data.solver.flap_harmonics = settings.harmonics;
+        data.quadrature.azimuth_points = data
+            .quadrature
+            .azimuth_points
+            .max(AZIMUTH_POINTS_PER_HARMONIC * (settings.harmonics + 1));
+        data.mass_imbalance = settings.mass_imbalance;
+        *slot = Box::new(main.with_data(data)?);
+    }
+    Ok(())
+}
