@@ -424,7 +424,8 @@ impl Scenario {
         } else {
             None
         };
-        let (before, after): (Vec<(usize, &DamageSpec)>, Vec<(usize, &DamageSpec)>) = spec
+        type Entries<'a> = Vec<(usize, &'a DamageSpec)>;
+        let (before, after): (Entries, Entries) = spec
             .damage
             .iter()
             .enumerate()

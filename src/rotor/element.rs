@@ -9,7 +9,7 @@
 
 use super::blade::Blade;
 use super::data::SectionModel;
-use super::section::section_force;
+use super::section::{section_force, section_moment};
 use nalgebra::Vector3;
 
 /// A radial quadrature station.
@@ -47,12 +47,14 @@ pub(crate) struct Conditions {
     pub inflow_m_s: [f64; 3],
 }
 
-/// Flap angle and its ψ-derivatives at one azimuth (β, dβ/dψ, d²β/dψ²), rad.
+/// Flap angle and its ψ-derivatives at one azimuth (β, dβ/dψ, d²β/dψ²), and the elastic
+/// pitch θ_e of a blade elastic in torsion (0 for a rigid one), rad.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct Flap {
     pub beta: f64,
     pub dbeta: f64,
     pub ddbeta: f64,
+    pub elastic_pitch: f64,
 }
 
 /// Spanwise sums at one azimuth. Forces in N, moments in N·m; derivatives with respect to β,
@@ -71,6 +73,13 @@ pub(crate) struct SpanSums {
     pub thrust_n: f64,
     pub d_flap_moment: [f64; 3],
     pub d_thrust: [f64; 3],
+    /// Blades elastic in torsion only (zero otherwise): the aerodynamic moment about the
+    /// elastic axis M_ea (nose up), its derivatives with respect to β, β′, v₀ and θ_e, and
+    /// the flap moment's and thrust's derivatives with respect to θ_e.
+    pub pitch_moment_nm: f64,
+    pub d_pitch_moment: [f64; 4],
+    pub d_flap_moment_d_pitch: f64,
+    pub d_thrust_d_pitch: f64,
 }
 
 /// cos β, sin β and d(cos β)/dβ under the chosen model.
@@ -126,6 +135,7 @@ pub(crate) fn integrate_span(
     let pitch_az =
         cond.collective_rad - cond.lat_cyclic_rad * cos_psi - cond.lon_cyclic_rad * sin_psi
             + blade.pitch_offset_rad
+            + flap.elastic_pitch
             - cond.tan_delta3 * (flap.beta - blade.precone_rad);
     let [v0, vs, vc] = cond.inflow_m_s;
     let inflow_gradient = vs * sin_psi + vc * cos_psi;
@@ -179,6 +189,31 @@ pub(crate) fn integrate_span(
             *t += wt * d * cb;
         }
         out.d_thrust[0] += wt * f.normal_n_m * dcb;
+        if let (Some(t), true) = (&blade.torsion, st.lifting) {
+            // M_ea = ½ρc²W² c_m(α) − x_ac F_n per unit span (RTVIB eqs. 28, 31); none on the
+            // lift-free tip.
+            let m = section_moment(
+                model,
+                &t.moment_coefficients,
+                q,
+                blade.chord_m,
+                pitch_az + st.twist_rad,
+                u_t,
+                u_p,
+            );
+            let x = t.aerodynamic_centre_aft_m;
+            let d_pitch = m.d_pitch - x * f.d_normal_d_pitch;
+            let d_up = m.d_up - x * f.d_normal_d_up;
+            let d_ut = m.d_ut - x * f.d_normal_d_ut;
+            out.pitch_moment_nm += wt * (m.moment - x * f.normal_n_m);
+            out.d_pitch_moment[0] +=
+                wt * (d_up * dup_db + d_ut * dut_db - d_pitch * cond.tan_delta3);
+            out.d_pitch_moment[1] += wt * d_up * dup_ddb;
+            out.d_pitch_moment[2] += wt * d_up * dup_dv;
+            out.d_pitch_moment[3] += wt * d_pitch;
+            out.d_flap_moment_d_pitch += wt * s * f.d_normal_d_pitch;
+            out.d_thrust_d_pitch += wt * f.d_normal_d_pitch * cb;
+        }
     }
     out
 }
@@ -250,8 +285,13 @@ pub(crate) fn hub_load(
     let moment_hinge = moment_hinge_aero + moment_hinge_inertia;
     let spring = blade.flap_spring_nm_per_rad * (flap.beta - blade.precone_rad)
         + blade.flap_damping_nm_s_per_rad * bd;
-    let moment_hinge =
+    let mut moment_hinge =
         moment_hinge - hinge_axis * moment_hinge.dot(&hinge_axis) + hinge_axis * spring;
+    if let Some(t) = &blade.torsion {
+        // The blade's torsion spring K_θ θ_e, nose up about its span b_r, held by the pitch
+        // controls, which pass it to the hub (and the airframe).
+        moment_hinge += br * (t.stiffness_nm_per_rad(omega) * flap.elastic_pitch);
+    }
     let force = force_aero + force_inertia;
     (force, (er * e).cross(&force) + moment_hinge)
 }

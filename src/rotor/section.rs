@@ -94,6 +94,76 @@ pub(crate) fn section_force(
     }
 }
 
+/// Section pitching moment about the quarter chord per unit span (nose up) and its partial
+/// derivatives.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct SectionMoment {
+    pub moment: f64,
+    pub d_up: f64,
+    pub d_ut: f64,
+    pub d_pitch: f64,
+}
+
+/// ½ρc²W² c_m with c_m = c₀ + c₁α + c₂α² (RTVIB eqs. 25-27).
+///
+/// Exact model: W² = U_T² + U_P², α = θ − atan2(U_P, U_T), folded into [−π/2, π/2) as the
+/// linear airfoil folds it in reverse flow. Small-angle model: RTVIB's eq. (28) with
+/// α = θ − U_P/U_T and W² ≈ U_T²,
+/// ½ρc²[c₀U_T² + c₁(θU_T² − U_T U_P) + c₂(θ²U_T² − 2θU_T U_P)] (the U_P² part of α² dropped, as
+/// RTVIB drops it).
+#[inline]
+pub(crate) fn section_moment(
+    model: SectionModel,
+    coefficients: &[f64; 3],
+    half_rho_chord: f64,
+    chord_m: f64,
+    pitch_rad: f64,
+    u_t: f64,
+    u_p: f64,
+) -> SectionMoment {
+    let [c0, c1, c2] = *coefficients;
+    let k = half_rho_chord * chord_m;
+    match model {
+        SectionModel::Exact => {
+            let w2 = u_t * u_t + u_p * u_p;
+            if w2 < 1e-18 {
+                return SectionMoment::default();
+            }
+            let mut alpha = pitch_rad - atan2(u_p, u_t);
+            let half_pi = 0.5 * std::f64::consts::PI;
+            if !(-half_pi..half_pi).contains(&alpha) {
+                alpha = super::airfoil::wrap_pi(alpha);
+                if alpha >= half_pi {
+                    alpha -= std::f64::consts::PI;
+                } else if alpha < -half_pi {
+                    alpha += std::f64::consts::PI;
+                }
+            }
+            let cm = c0 + alpha * (c1 + c2 * alpha);
+            let dcm = c1 + 2.0 * c2 * alpha;
+            SectionMoment {
+                moment: k * w2 * cm,
+                d_up: k * (2.0 * u_p * cm - dcm * u_t),
+                d_ut: k * (2.0 * u_t * cm + dcm * u_p),
+                d_pitch: k * w2 * dcm,
+            }
+        }
+        SectionModel::SmallAngle => {
+            let (t, ut2, utup) = (pitch_rad, u_t * u_t, u_t * u_p);
+            SectionMoment {
+                moment: k
+                    * (c0 * ut2 + c1 * (t * ut2 - utup) + c2 * (t * t * ut2 - 2.0 * t * utup)),
+                d_up: k * (-c1 * u_t - 2.0 * c2 * t * u_t),
+                d_ut: k
+                    * (2.0 * c0 * u_t
+                        + c1 * (2.0 * t * u_t - u_p)
+                        + c2 * (2.0 * t * t * u_t - 2.0 * t * u_p)),
+                d_pitch: k * (c1 * ut2 + c2 * (2.0 * t * ut2 - 2.0 * utup)),
+            }
+        }
+    }
+}
+
 /// atan2(y, x) to within 2e-15 rad, about twice as fast as libm's on this hot path:
 /// octant reduction to t = min/max ∈ [0, 1], then atan t = π/6 + atan((√3 t − 1)/(t + √3)) for
 /// t > tan(π/12), and the odd Taylor series to u²¹ on |u| ≤ tan(π/12) (truncation

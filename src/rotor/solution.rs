@@ -16,6 +16,9 @@ pub struct BladeFlap {
     /// [a₀, β_1c, β_1s, β_2c, β_2s, …].
     pub(crate) coefficients: [f64; MAX_FLAP_COEFFICIENTS],
     pub(crate) harmonics: usize,
+    /// The elastic pitch θ_e(ψ) of a blade elastic in torsion, [θ_e0, θ_e1c, θ_e1s, …], rad
+    /// (zero for a blade rigid in pitch): RTVIB's θ_eic, θ_eis (seed 001 L317).
+    pub(crate) torsion: [f64; MAX_FLAP_COEFFICIENTS],
 }
 
 impl BladeFlap {
@@ -23,7 +26,37 @@ impl BladeFlap {
         Self {
             coefficients: [0.0; MAX_FLAP_COEFFICIENTS],
             harmonics,
+            torsion: [0.0; MAX_FLAP_COEFFICIENTS],
         }
+    }
+    /// Mean elastic pitch θ_e0, rad (0 for a blade rigid in pitch).
+    pub fn elastic_pitch_mean_rad(&self) -> f64 {
+        self.torsion[0]
+    }
+    /// θ_ekc, rad.
+    pub fn elastic_pitch_cos_rad(&self, k: usize) -> f64 {
+        if k == 0 || k > self.harmonics {
+            0.0
+        } else {
+            self.torsion[2 * k - 1]
+        }
+    }
+    /// θ_eks, rad.
+    pub fn elastic_pitch_sin_rad(&self, k: usize) -> f64 {
+        if k == 0 || k > self.harmonics {
+            0.0
+        } else {
+            self.torsion[2 * k]
+        }
+    }
+    /// θ_e at azimuth ψ, rad.
+    pub fn elastic_pitch_at(&self, psi_rad: f64) -> f64 {
+        let mut t = self.torsion[0];
+        for k in 1..=self.harmonics {
+            let (s, c) = (k as f64 * psi_rad).sin_cos();
+            t += self.torsion[2 * k - 1] * c + self.torsion[2 * k] * s;
+        }
+        t
     }
     /// Coning a₀, rad.
     pub fn a0_rad(&self) -> f64 {

@@ -34,6 +34,8 @@ use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::PI;
 
 const NC: usize = MAX_FLAP_COEFFICIENTS;
+/// Unknowns per blade at most: the flap coefficients, then as many torsion coefficients.
+const NU: usize = 2 * NC;
 
 /// Hub motion relative to the air, in the (physical) rotor frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -91,12 +93,14 @@ pub struct Rotor {
     disc_radius_m: f64,
 }
 
+/// One blade's harmonic-balance pass. Unknowns: the flap coefficients c₀ … c_{nc−1}, then, for
+/// a blade elastic in torsion, the torsion coefficients (the same layout) at nc … 2nc − 1.
 struct Sweep {
-    residual: [f64; NC],
-    jacobian: [[f64; NC]; NC],
-    d_residual_d_v: [f64; NC],
+    residual: [f64; NU],
+    jacobian: [[f64; NU]; NU],
+    d_residual_d_v: [f64; NU],
     thrust_n: f64,
-    d_thrust_d_coef: [f64; NC],
+    d_thrust_d_coef: [f64; NU],
     d_thrust_d_v: f64,
     hub: HubLoad,
     lift_moment_sin_nm: f64,
@@ -265,6 +269,7 @@ impl Rotor {
             beta,
             dbeta,
             ddbeta,
+            elastic_pitch: flap.elastic_pitch_at(azimuth_rad),
         };
         let (s, c) = azimuth_rad.sin_cos();
         let sums = integrate_span(&d.blade, &d.stations, &solution.conditions, c, s, f);
@@ -332,6 +337,12 @@ impl Rotor {
         let k = self.data.solver.flap_harmonics;
         let nc = 2 * k + 1;
         let nd = self.distinct.len();
+        let mut unknowns = [nc; MAX_DISTINCT_BLADES];
+        for (n, d) in unknowns.iter_mut().zip(&self.distinct) {
+            if d.blade.torsion.is_some() {
+                *n = 2 * nc;
+            }
+        }
 
         let momentum = matches!(inflow, InflowInput::Momentum);
         let mut lambda_i = match inflow {
@@ -409,21 +420,22 @@ impl Rotor {
             }
             // Newton step: blade blocks J_uu δc_u + j_u δλ = r_u, momentum row.
             let mut step_v = 0.0;
-            let mut steps = [[0.0; NC]; MAX_DISTINCT_BLADES];
+            let mut steps = [[0.0; NU]; MAX_DISTINCT_BLADES];
             let mut solved = true;
-            let mut x_r = [[0.0; NC]; MAX_DISTINCT_BLADES];
-            let mut x_j = [[0.0; NC]; MAX_DISTINCT_BLADES];
+            let mut x_r = [[0.0; NU]; MAX_DISTINCT_BLADES];
+            let mut x_j = [[0.0; NU]; MAX_DISTINCT_BLADES];
             let dv_dlambda = ground_factor * tip_speed;
             for u in 0..nd {
                 let Some(s) = sweeps[u].as_ref() else {
                     continue;
                 };
+                let nu = unknowns[u];
                 let mut a = s.jacobian;
-                let mut rhs = [s.residual, [0.0; NC]];
-                for (r, d) in rhs[1].iter_mut().zip(&s.d_residual_d_v).take(nc) {
+                let mut rhs = [s.residual, [0.0; NU]];
+                for (r, d) in rhs[1].iter_mut().zip(&s.d_residual_d_v).take(nu) {
                     *r = d * dv_dlambda;
                 }
-                if !solve(nc, &mut a, &mut rhs) {
+                if !solve(nu, &mut a, &mut rhs) {
                     solved = false;
                     break;
                 }
@@ -444,7 +456,7 @@ impl Rotor {
                     };
                     let mult = d.multiplicity as f64 / thrust_scale;
                     j_vv -= mult * s.d_thrust_d_v * dv_dlambda;
-                    for c in 0..nc {
+                    for c in 0..unknowns[u] {
                         let j_vc = -mult * s.d_thrust_d_coef[c];
                         rhs_v -= j_vc * x_r[u][c];
                         j_vv -= j_vc * x_j[u][c];
@@ -457,7 +469,7 @@ impl Rotor {
             }
             let mut largest = step_v.abs();
             for u in 0..nd {
-                for c in 0..nc {
+                for c in 0..unknowns[u] {
                     steps[u][c] = x_r[u][c] - x_j[u][c] * step_v;
                     largest = largest.max(steps[u][c].abs());
                 }
@@ -469,9 +481,10 @@ impl Rotor {
                 converged = true;
                 break;
             }
-            // Limit flap corrections to 0.3 rad so a poor start cannot throw the iterate far.
+            // Limit flap (and torsion) corrections to 0.3 rad so a poor start cannot throw the
+            // iterate far.
             let flap_largest = (0..nd)
-                .flat_map(|u| steps[u][..nc].iter().map(|x| x.abs()))
+                .flat_map(|u| steps[u][..unknowns[u]].iter().map(|x| x.abs()))
                 .fold(0.0, f64::max);
             let scale = if flap_largest > 0.3 {
                 0.3 / flap_largest
@@ -481,6 +494,9 @@ impl Rotor {
             for u in 0..nd {
                 for c in 0..nc {
                     flaps[u].coefficients[c] -= scale * steps[u][c];
+                }
+                for c in nc..unknowns[u] {
+                    flaps[u].torsion[c - nc] -= scale * steps[u][c];
                 }
             }
             if momentum {
@@ -547,12 +563,13 @@ impl Rotor {
         let inv_n = 1.0 / n as f64;
         let exact = cond.model == SectionModel::Exact;
 
+        let torsion = b.torsion;
         let mut out = Sweep {
-            residual: [0.0; NC],
-            jacobian: [[0.0; NC]; NC],
-            d_residual_d_v: [0.0; NC],
+            residual: [0.0; NU],
+            jacobian: [[0.0; NU]; NU],
+            d_residual_d_v: [0.0; NU],
             thrust_n: 0.0,
-            d_thrust_d_coef: [0.0; NC],
+            d_thrust_d_coef: [0.0; NU],
             d_thrust_d_v: 0.0,
             hub: HubLoad::default(),
             lift_moment_sin_nm: 0.0,
@@ -569,6 +586,7 @@ impl Rotor {
                 beta: flap.coefficients[0],
                 dbeta: 0.0,
                 ddbeta: 0.0,
+                elastic_pitch: flap.torsion[0],
             };
             for h in 1..=k {
                 let (ch, sh) = (self.cos_table[h * n + i], self.sin_table[h * n + i]);
@@ -581,6 +599,7 @@ impl Rotor {
                 f.beta += bc * ch + bs * sh;
                 f.dbeta += hf * (-bc * sh + bs * ch);
                 f.ddbeta -= hf * hf * (bc * ch + bs * sh);
+                f.elastic_pitch += flap.torsion[2 * h - 1] * ch + flap.torsion[2 * h] * sh;
             }
             let sums: SpanSums = integrate_span(b, &d.stations, cond, c1, s1, f);
             // Pointwise nonlinear centrifugal stiffness and its β-derivative.
@@ -614,6 +633,24 @@ impl Rotor {
                 out.d_thrust_d_coef[c] +=
                     inv_n * (sums.d_thrust[0] * phi[c] + sums.d_thrust[1] * dphi[c]);
             }
+            if torsion.is_some() {
+                // Torsion rows: the pointwise residual −M_ea(ψ) (the linear inertia and spring
+                // terms are added exactly below); the flap rows' and the thrust's θ_e columns.
+                let dm = sums.d_pitch_moment;
+                for j in 0..nc {
+                    let wj = if j == 0 { inv_n } else { 2.0 * inv_n } * phi[j];
+                    out.residual[nc + j] -= wj * sums.pitch_moment_nm;
+                    out.d_residual_d_v[nc + j] -= wj * dm[2];
+                    for c in 0..nc {
+                        out.jacobian[nc + j][c] -= wj * (dm[0] * phi[c] + dm[1] * dphi[c]);
+                        out.jacobian[nc + j][nc + c] -= wj * dm[3] * phi[c];
+                        out.jacobian[j][nc + c] -= wj * sums.d_flap_moment_d_pitch * phi[c];
+                    }
+                }
+                for c in 0..nc {
+                    out.d_thrust_d_coef[nc + c] += inv_n * sums.d_thrust_d_pitch * phi[c];
+                }
+            }
             out.lift_moment_sin_nm += inv_n * sums.lift_moment_nm * s1;
             out.lift_moment_cos_nm += inv_n * sums.lift_moment_nm * c1;
             let (force, moment) = hub_load(b, cond, c1, s1, f, &sums, d.centrifugal_correction);
@@ -640,12 +677,35 @@ impl Rotor {
                 out.residual[is] += gyro * w.y;
             }
         }
+        let nu = if let Some(t) = torsion {
+            // I_θ θ̈_e + K_θ θ_e = M_ea: harmonic h contributes (K_θ − h²Ω²I_θ) on the
+            // diagonal (no structural damping is given, RTVIB A-2).
+            let i_t = t.pitch_inertia_kg_m2;
+            let k_t = t.stiffness_nm_per_rad(omega);
+            for c in 0..nc {
+                let h = c.div_ceil(2);
+                let diag = k_t - (h * h) as f64 * omega * omega * i_t;
+                out.residual[nc + c] += diag * flap.torsion[c];
+                out.jacobian[nc + c][nc + c] += diag;
+            }
+            let scale = 1.0 / (i_t * omega * omega);
+            for j in nc..2 * nc {
+                out.residual[j] *= scale;
+                out.d_residual_d_v[j] *= scale;
+                for c in 0..2 * nc {
+                    out.jacobian[j][c] *= scale;
+                }
+            }
+            2 * nc
+        } else {
+            nc
+        };
         // Scale the flap rows to radians (divide by I_β Ω²) for a meaningful tolerance.
         let scale = 1.0 / (i_b * omega * omega);
         for j in 0..nc {
             out.residual[j] *= scale;
             out.d_residual_d_v[j] *= scale;
-            for c in 0..nc {
+            for c in 0..nu {
                 out.jacobian[j][c] *= scale;
             }
         }

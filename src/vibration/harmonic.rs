@@ -87,3 +87,36 @@ pub fn harmonic_vibration(
             .into(),
     })
 }
+
+/// [`harmonic_vibration`] at the start of a scenario: its initial (trimmed) state, controls
+/// and component states, with its `[[damage]]` applied, at its vibration station (the c.g.
+/// without one): RTVIB's result, the revolution after the damage before the aircraft responds
+/// (seed 001 L382).
+pub fn scenario_start_vibration(
+    scenario: &crate::scenario::Scenario,
+) -> Result<VibrationTable, VibrationError> {
+    let damaged;
+    let model = if scenario.damage_at_start.is_empty() {
+        &scenario.model
+    } else {
+        damaged = crate::damage::damaged_copy(&scenario.model, &scenario.damage_at_start)
+            .map_err(|e| VibrationError::Log(format!("damage: {}: {}", e.key, e.message)))?;
+        &damaged
+    };
+    let state = scenario.initial_state;
+    let air = crate::atmosphere::isa(-state.position_ned_m.z, scenario.temperature)
+        .map_err(|e| VibrationError::Log(e.to_string()))?;
+    let input = ComponentInput {
+        time_s: 0.0,
+        state: &state,
+        controls: &scenario.controls,
+        air: &air,
+        wind_ned_m_s: Vector3::zeros(),
+        rotor_wake: None,
+        states: &scenario.initial_component_states,
+    };
+    let station = scenario
+        .vibration
+        .map_or_else(Vector3::zeros, |v| v.station_body_m);
+    harmonic_vibration(model, &input, station)
+}

@@ -28,7 +28,7 @@ pub mod station;
 mod table;
 
 pub use fit::{AnalysisWindow, VibrationPoint, VibrationRecorder, fit};
-pub use harmonic::{harmonic_vibration, hub_load_harmonics};
+pub use harmonic::{harmonic_vibration, hub_load_harmonics, scenario_start_vibration};
 pub use log::{VIBRATION_FIELDS, VIBRATION_TOPIC, from_log};
 pub use settings::{VibrationSettings, VibrationSpec, prepare_model};
 pub use station::{VibrationSample, station_response, station_specific_force};
