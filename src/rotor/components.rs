@@ -79,6 +79,8 @@ pub struct MainRotor {
     rotor: Rotor,
     /// Pitt-Peters inflow states integrated by the executive instead of momentum inflow.
     dynamic_inflow: bool,
+    /// RTVIB's hover momentum inflow at every speed instead of Glauert's (comparison only).
+    hover_momentum: bool,
 }
 
 /// Names of the Pitt-Peters states of a [`MainRotor`] with dynamic inflow (ratios of ΩR,
@@ -92,7 +94,23 @@ impl MainRotor {
             name: name.into(),
             rotor: Rotor::new(data)?,
             dynamic_inflow: false,
+            hover_momentum: false,
         })
+    }
+
+    /// The same rotor with RTVIB's hover momentum inflow, v_i = √(T/(2ρπR²)) at every speed
+    /// ([`InflowInput::HoverMomentum`]), for comparisons with RTVIB.
+    pub fn with_hover_momentum_inflow(mut self, on: bool) -> Self {
+        self.hover_momentum = on;
+        self
+    }
+
+    fn momentum_inflow(&self) -> InflowInput {
+        if self.hover_momentum {
+            InflowInput::HoverMomentum
+        } else {
+            InflowInput::Momentum
+        }
     }
 
     /// The same rotor with Pitt-Peters dynamic inflow: three states (see
@@ -113,6 +131,7 @@ impl MainRotor {
             name: self.name.clone(),
             rotor: Rotor::new(data)?,
             dynamic_inflow: self.dynamic_inflow,
+            hover_momentum: self.hover_momentum,
         })
     }
 
@@ -145,12 +164,13 @@ impl MainRotor {
         }
     }
 
-    /// Full solution with momentum inflow for this input.
+    /// Full solution with momentum inflow for this input (Glauert's, or RTVIB's hover form if
+    /// the rotor was built with it).
     pub fn evaluate(&self, input: &ComponentInput) -> RotorSolution {
         self.rotor.solve(
             &self.rotor.hub_motion(input),
             &Self::controls(input),
-            InflowInput::Momentum,
+            self.momentum_inflow(),
         )
     }
 

@@ -65,6 +65,10 @@ pub enum InflowInput {
     /// Uniform inflow from Glauert's momentum theory, iterated with thrust and flapping
     /// (with the rotor's ground-effect option).
     Momentum,
+    /// Uniform inflow from hover momentum theory at any speed, v_i = √(T/(2ρπR²)): RTVIB's
+    /// eq. (15) (seed 001 L147), for comparison with RTVIB only; in forward flight it is far
+    /// above Glauert's (notes/rtvib.md §10 item 5).
+    HoverMomentum,
     /// Given distribution (Pitt-Peters states, or a fixed λ_i for checks), /ΩR, positive down.
     Prescribed(InflowDistribution),
 }
@@ -344,14 +348,19 @@ impl Rotor {
             }
         }
 
-        let momentum = matches!(inflow, InflowInput::Momentum);
+        let momentum = !matches!(inflow, InflowInput::Prescribed(_));
+        // The advance ratio and climb inflow the momentum equation sees: none in RTVIB's.
+        let (mu_momentum, climb_momentum) = match inflow {
+            InflowInput::HoverMomentum => (0.0, 0.0),
+            _ => (mu, lambda_climb),
+        };
         let mut lambda_i = match inflow {
-            InflowInput::Momentum => self.initial_inflow(controls, mu, lambda_climb),
             InflowInput::Prescribed(d) => d.lambda0,
+            _ => self.initial_inflow(controls, mu, lambda_climb, mu_momentum, climb_momentum),
         };
         let prescribed = match inflow {
             InflowInput::Prescribed(d) => d,
-            InflowInput::Momentum => InflowDistribution::default(),
+            _ => InflowDistribution::default(),
         };
         let mut flaps = [BladeFlap::zero(k); MAX_DISTINCT_BLADES];
         for (f, d) in flaps.iter_mut().zip(&self.distinct) {
@@ -447,8 +456,8 @@ impl Rotor {
             }
             if momentum {
                 let ct = thrust / thrust_scale;
-                let r_v = momentum_residual(lambda_i, mu, lambda_climb, ct);
-                let mut j_vv = momentum_residual_slope(lambda_i, mu, lambda_climb);
+                let r_v = momentum_residual(lambda_i, mu_momentum, climb_momentum, ct);
+                let mut j_vv = momentum_residual_slope(lambda_i, mu_momentum, climb_momentum);
                 let mut rhs_v = r_v;
                 for (u, d) in self.distinct.iter().enumerate() {
                     let Some(s) = sweeps[u].as_ref() else {
@@ -715,7 +724,16 @@ impl Rotor {
     /// Closed-form uniform-inflow estimate used as the (history-free) starting point:
     /// C_T/σ = (a/2)[θ₀(B³/3 + Bμ²/2) + θ_tw(B⁴/4 + B²μ²/4) + (B²/2)(λ_c − λ_i)] (notes N§5.2)
     /// with Glauert's equation, solved by a few scalar Newton steps.
-    fn initial_inflow(&self, controls: &RotorControls, mu: f64, lambda_climb: f64) -> f64 {
+    /// `mu_momentum`, `climb_momentum`: what the momentum equation sees (zero for RTVIB's
+    /// hover inflow), `mu`, `lambda_climb`: what the blades see.
+    fn initial_inflow(
+        &self,
+        controls: &RotorControls,
+        mu: f64,
+        lambda_climb: f64,
+        mu_momentum: f64,
+        climb_momentum: f64,
+    ) -> f64 {
         let b0 = &self.distinct[0].blade;
         let a = b0.airfoil.nominal_lift_slope_per_rad();
         let bt = b0.tip_loss_factor;
@@ -732,8 +750,8 @@ impl Rotor {
         let dct = -0.25 * sigma * a * bt * bt;
         let mut li = (ct_of(0.0).abs() / 2.0).sqrt().max(0.01);
         for _ in 0..20 {
-            let r = momentum_residual(li, mu, lambda_climb, ct_of(li));
-            let j = momentum_residual_slope(li, mu, lambda_climb) - dct;
+            let r = momentum_residual(li, mu_momentum, climb_momentum, ct_of(li));
+            let j = momentum_residual_slope(li, mu_momentum, climb_momentum) - dct;
             if j.abs() < 1e-12 {
                 break;
             }

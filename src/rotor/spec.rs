@@ -23,7 +23,8 @@
 //! A tail rotor replaces the shaft tilt by `side = "right"` (the thrust direction) and
 //! `cant = "20 deg"` (thrust tilted upward), and usually gives `delta3` (or
 //! `pitch_flap_coupling = tan δ₃`). A main rotor may choose `inflow = "pitt_peters"` (dynamic
-//! inflow) instead of the default momentum inflow. Optional for both: `solidity` instead of
+//! inflow) or `"hover_momentum"` (RTVIB's, for comparisons) instead of the default momentum
+//! inflow. Optional for both: `solidity` instead of
 //! the blade chord,
 //! `section_model`, `quadrature`, `solver` (defaults below, main and tail rotors apart) and
 //! `ground_effect = { ground_elevation = "0 ft" }` (Cheeseman-Bennett on the momentum inflow).
@@ -79,6 +80,9 @@ pub enum InflowSpec {
     /// Pitt-Peters dynamic inflow: three states the executive integrates and trim solves for
     /// ([`crate::rotor::pitt_peters_derivative`]).
     PittPeters,
+    /// Hover momentum inflow √(T/(2ρπR²)) at every speed: RTVIB's eq. (15), to compare with
+    /// RTVIB (seed 001) only.
+    HoverMomentum,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -223,9 +227,11 @@ impl RotorSpec {
     pub fn build_main(&self, frame: &ReferenceFrame) -> Result<MainRotor, KeyError> {
         let data = self.data(RotorKind::Main, frame)?;
         let dynamic = self.inflow == Some(InflowSpec::PittPeters);
+        let hover = self.inflow == Some(InflowSpec::HoverMomentum);
         Ok(MainRotor::new(self.name.clone(), data)
             .map_err(map_data_key)?
-            .with_dynamic_inflow(dynamic))
+            .with_dynamic_inflow(dynamic)
+            .with_hover_momentum_inflow(hover))
     }
 
     /// Builds the tail rotor (positions converted with `frame`).

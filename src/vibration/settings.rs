@@ -22,9 +22,9 @@ use serde::Deserialize;
 pub const DEFAULT_HARMONICS: usize = 6;
 
 /// Azimuth points of the main rotor's harmonic balance with forcing: 8 per harmonic kept
-/// (K = 6: 56). The harmonic-balance integrals carry products of the solved harmonics with
-/// the 1/rev and 2/rev of the free stream; with 56 points the UH-60A's 4/rev vertical shear
-/// at 160 kt is within 0.1 % of its value with 120 points (`tests/damage_forcing.rs`).
+/// (K = 6: 56). With 56 … 240 points the UH-60A's 4/rev vertical shear and hub moment at
+/// 160 kt scatter within 1 % (reverse flow puts kinks in the integrands), and 56 are within
+/// that of 240 (`tests/damage_forcing.rs`).
 pub const AZIMUTH_POINTS_PER_HARMONIC: usize = 8;
 
 /// The `[vibration]` table as written.
