@@ -231,7 +231,10 @@ fn fifty_six_azimuth_points_have_converged_the_n_per_rev_loads() {
         let s = r.solve(&motion, &controls, InflowInput::Momentum);
         assert!(s.converged);
         let four = harmonics(&r, &s, 4);
-        let (fz, m) = (amplitude(&four, 2), amplitude(&four, 3).hypot(amplitude(&four, 4)));
+        let (fz, m) = (
+            amplitude(&four, 2),
+            amplitude(&four, 3).hypot(amplitude(&four, 4)),
+        );
         println!("{points:>3} azimuth points: 4/rev F_z {fz:.3} N, hub moment {m:.3} N·m");
         results.push((fz, m));
     }

@@ -79,7 +79,8 @@ fn cut(x: f64, decimals: i32) -> f64 {
 fn rtvib_printed_hub_loads_give_its_six_printed_cockpit_components() {
     let mass = rtvib_mass();
     let loads = rtvib_hub_loads();
-    let [c, s] = loads.map(|l| rtvib_axes_g(station_response(&mass, &cg_wrench(l, false), &cockpit_m())));
+    let [c, s] =
+        loads.map(|l| rtvib_axes_g(station_response(&mass, &cg_wrench(l, false), &cockpit_m())));
     // X2C, X2S, Y2C, Y2S, Z2C, Z2S (A-4, L567-572) with their printed decimals.
     let printed = [
         (c.x, 0.00140, 5),
@@ -90,7 +91,10 @@ fn rtvib_printed_hub_loads_give_its_six_printed_cockpit_components() {
         (s.z, 0.00342, 5),
     ];
     println!("component   ours (RTVIB's rule)   RTVIB printed");
-    for (name, (ours, rtvib, decimals)) in ["X2C", "X2S", "Y2C", "Y2S", "Z2C", "Z2S"].iter().zip(printed) {
+    for (name, (ours, rtvib, decimals)) in ["X2C", "X2S", "Y2C", "Y2S", "Z2C", "Z2S"]
+        .iter()
+        .zip(printed)
+    {
         println!("{name}         {ours:+.6}            {rtvib:+.5}");
         // Exact to the printed digits: cut to them, ours is RTVIB's.
         assert_eq!(cut(ours, decimals), rtvib, "{name}: {ours}");
@@ -110,17 +114,23 @@ fn the_full_rigid_body_transfer_adds_heave_and_nothing_else_to_rtvib_s_rule() {
     // 1670 lb·s²·ft), the same loads give other numbers again: RTVIB's IY is 50 % larger.
     let mass = rtvib_mass();
     let loads = rtvib_hub_loads();
-    let rule = loads.map(|l| rtvib_axes_g(station_response(&mass, &cg_wrench(l, false), &cockpit_m())));
-    let full = loads.map(|l| rtvib_axes_g(station_response(&mass, &cg_wrench(l, true), &cockpit_m())));
+    let rule =
+        loads.map(|l| rtvib_axes_g(station_response(&mass, &cg_wrench(l, false), &cockpit_m())));
+    let full =
+        loads.map(|l| rtvib_axes_g(station_response(&mass, &cg_wrench(l, true), &cockpit_m())));
     let tm = MassProperties::new(
         16_260.0 / G_FT_S2 * SLUG_KG,
         Vector3::new(5629.0, 40_000.0, 37_200.0) * (SLUG_KG * FT_M * FT_M),
         Vector3::new(0.0, 1670.0, 0.0) * (SLUG_KG * FT_M * FT_M),
     )
     .unwrap();
-    let tm_full = loads.map(|l| rtvib_axes_g(station_response(&tm, &cg_wrench(l, true), &cockpit_m())));
+    let tm_full =
+        loads.map(|l| rtvib_axes_g(station_response(&tm, &cg_wrench(l, true), &cockpit_m())));
     println!("component   RTVIB's rule   + heave (RTVIB inertias)   + heave (TM-85890 inertias)");
-    for (i, name) in ["X2C", "Y2C", "Z2C", "X2S", "Y2S", "Z2S"].iter().enumerate() {
+    for (i, name) in ["X2C", "Y2C", "Z2C", "X2S", "Y2S", "Z2S"]
+        .iter()
+        .enumerate()
+    {
         let (part, axis) = (i / 3, i % 3);
         println!(
             "{name}         {:+.5}       {:+.5}                   {:+.5}",
