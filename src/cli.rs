@@ -1,4 +1,5 @@
-//! The `helidyn` command line: `run`, `inspect`, `plot`, `export`, `trim`, `linearize`.
+//! The `helidyn` command line: `run`, `inspect`, `plot`, `export`, `vibration`, `trim`,
+//! `linearize`, `sweep`.
 
 use crate::aircraft::Model;
 use crate::atmosphere::TemperatureSpec;
@@ -63,6 +64,21 @@ enum Command {
         /// Topics (all their fields) or `topic:field` items; default every helidyn channel.
         #[arg(long, num_args = 1.., value_delimiter = ',')]
         channels: Vec<String>,
+    },
+    /// Print a run's vibration per n/rev (1 … 8) in x, y, z and resultant, in g, from its
+    /// `/vibration` channel over whole revolutions.
+    Vibration {
+        file: PathBuf,
+        /// Station in body axes from the c.g. (x forward, y right, z down), e.g.
+        /// `153in,-20in,32in` (default: the station the run logged).
+        #[arg(long)]
+        station: Option<String>,
+        /// Whole revolutions analysed.
+        #[arg(long, default_value_t = 4)]
+        revolutions: usize,
+        /// Start of the analysis, e.g. `6s` (default: the last revolutions of the run).
+        #[arg(long)]
+        start: Option<String>,
     },
     /// Trim an aircraft at a flight condition and print controls, attitudes, flapping, inflow,
     /// rotor forces, torque and power.
@@ -249,6 +265,12 @@ pub fn main() -> ExitCode {
             csv,
             channels,
         }) => export(&file, &channels, &csv),
+        Some(Command::Vibration {
+            file,
+            station,
+            revolutions,
+            start,
+        }) => vibration(&file, station.as_deref(), revolutions, start.as_deref()),
         Some(Command::Trim {
             aircraft,
             condition,
@@ -359,6 +381,42 @@ fn export(log: &Path, channels: &[String], out: &Path) -> Result<(), CliError> {
     let summary = crate::export::export_csv(log, channels, out)
         .map_err(|e| CliError::Other(e.to_string()))?;
     eprintln!("{summary}");
+    Ok(())
+}
+
+fn vibration(
+    file: &Path,
+    station: Option<&str>,
+    revolutions: usize,
+    start: Option<&str>,
+) -> Result<(), CliError> {
+    let station = match station {
+        None => None,
+        Some(text) => {
+            let parts: Vec<&str> = text.split(',').collect();
+            if parts.len() != 3 {
+                return Err(CliError::Usage(format!(
+                    "--station: give x,y,z with units, e.g. 153in,-20in,32in; got {text:?}"
+                )));
+            }
+            let mut r = nalgebra::Vector3::zeros();
+            for (i, p) in parts.iter().enumerate() {
+                r[i] = quantity("station", p.trim(), QuantityKind::LENGTH)?;
+            }
+            Some(r)
+        }
+    };
+    let start_s = match start {
+        Some(t) => Some(quantity("start", t, QuantityKind::TIME)?),
+        None => None,
+    };
+    let window = crate::vibration::AnalysisWindow {
+        revolutions,
+        start_s,
+    };
+    let table = crate::vibration::from_log(file, station, window)
+        .map_err(|e| CliError::Other(e.to_string()))?;
+    print_stdout(format_args!("{table}"));
     Ok(())
 }
 

@@ -6,6 +6,7 @@
 //! component carrying its telemetry fields; the 3D scene of [`crate::scene`] on `/scene` and
 //! `/scene/trail` (`foxglove.SceneUpdate`) with the rotor hub frames on `/tf/<frame>` and the
 //! `enu` frame on `/tf/enu` (`foxglove.FrameTransform`), at the scenario's scene rate.
+//! `/vibration` ([`crate::vibration::VIBRATION_FIELDS`]) in runs with periodic rotor forcing.
 //! `docs/channels.md` lists every topic and field.
 
 use crate::inputs::Actuators;
@@ -38,6 +39,8 @@ struct RunChannels {
     sas: Option<DynamicChannel>,
     actuators: DynamicChannel,
     wind: DynamicChannel,
+    /// `/vibration`, in runs with periodic rotor forcing.
+    vibration: Option<DynamicChannel>,
     scene: SceneChannels,
 }
 
@@ -203,8 +206,18 @@ fn open(scenario: &Scenario, path: &Path) -> Result<(LogWriter, RunChannels), Lo
     )?
     .expect("the wind always reports");
     let scene = SceneChannels::open(&mut log, scenario)?;
+    let vibration = match scenario.vibration {
+        Some(_) => values_channel(
+            &mut log,
+            crate::vibration::VIBRATION_TOPIC,
+            "helidyn.Vibration",
+            &crate::vibration::VIBRATION_FIELDS.map(String::from),
+        )?,
+        None => None,
+    };
     let channels = RunChannels {
         scene,
+        vibration,
         pilot_demand: log.add_channel("/pilot_demand")?,
         sas,
         actuators,
@@ -323,6 +336,37 @@ fn write_record(log: &mut LogWriter, ch: &mut RunChannels, r: &StepRecord) -> Re
     log.write_body_pose(ch.transform, t, [p.x, p.y, p.z], [q.w, q.i, q.j, q.k])?;
     if let Some(channel) = ch.component_states {
         log.write_values(channel, t, r.component_states)?;
+    }
+    if let (Some(channel), Some(v)) = (ch.vibration, &r.vibration) {
+        let (f, w, wd, x) = (
+            r.specific_force_body_m_s2,
+            s.omega_body_rad_s,
+            v.omega_dot_body_rad_s2,
+            v.station_body_m,
+        );
+        let g = v.station_specific_force_m_s2 / G0_M_S2;
+        let values = [
+            v.rotor_azimuth_rad
+                .rem_euclid(std::f64::consts::TAU)
+                .to_degrees(),
+            v.rotor_azimuth_rad,
+            f.x,
+            f.y,
+            f.z,
+            w.x,
+            w.y,
+            w.z,
+            wd.x,
+            wd.y,
+            wd.z,
+            x.x,
+            x.y,
+            x.z,
+            g.x,
+            g.y,
+            g.z,
+        ];
+        log.write_values(channel, t, &values)?;
     }
     for (channel, values) in ch.components.iter().zip(r.telemetry) {
         if let Some(channel) = channel {

@@ -84,6 +84,8 @@ pub struct MainRotor {
     rotor: Rotor,
     /// Pitt-Peters inflow states integrated by the executive instead of momentum inflow.
     dynamic_inflow: bool,
+    /// RTVIB's hover momentum inflow at every speed instead of Glauert's (comparison only).
+    hover_momentum: bool,
 }
 
 /// Names of the Pitt-Peters states of a [`MainRotor`] with dynamic inflow (ratios of ΩR,
@@ -97,7 +99,23 @@ impl MainRotor {
             name: name.into(),
             rotor: Rotor::new(data)?,
             dynamic_inflow: false,
+            hover_momentum: false,
         })
+    }
+
+    /// The same rotor with RTVIB's hover momentum inflow, v_i = √(T/(2ρπR²)) at every speed
+    /// ([`InflowInput::HoverMomentum`]), for comparisons with RTVIB.
+    pub fn with_hover_momentum_inflow(mut self, on: bool) -> Self {
+        self.hover_momentum = on;
+        self
+    }
+
+    fn momentum_inflow(&self) -> InflowInput {
+        if self.hover_momentum {
+            InflowInput::HoverMomentum
+        } else {
+            InflowInput::Momentum
+        }
     }
 
     /// The same rotor with Pitt-Peters dynamic inflow: three states (see
@@ -111,8 +129,23 @@ impl MainRotor {
         &self.rotor
     }
 
+    /// The same component (name, inflow model) on other rotor data: a damaged blade, more
+    /// flap harmonics.
+    pub fn with_data(&self, data: RotorData) -> Result<Self, KeyError> {
+        Ok(Self {
+            name: self.name.clone(),
+            rotor: Rotor::new(data)?,
+            dynamic_inflow: self.dynamic_inflow,
+            hover_momentum: self.hover_momentum,
+        })
+    }
+
     /// The solution for this input: with the input's inflow states when it carries them,
-    /// with momentum inflow otherwise.
+    /// with momentum inflow otherwise (what [`Component::loads`] flies with).
+    pub fn solution(&self, input: &ComponentInput) -> RotorSolution {
+        self.solve_for(input)
+    }
+
     fn solve_for(&self, input: &ComponentInput) -> RotorSolution {
         match input.states {
             [lambda0, lambda_sin, lambda_cos] if self.dynamic_inflow => self.evaluate_with_inflow(
@@ -136,12 +169,13 @@ impl MainRotor {
         }
     }
 
-    /// Full solution with momentum inflow for this input.
+    /// Full solution with momentum inflow for this input (Glauert's, or RTVIB's hover form if
+    /// the rotor was built with it).
     pub fn evaluate(&self, input: &ComponentInput) -> RotorSolution {
         self.rotor.solve(
             &self.rotor.hub_motion(input),
             &Self::controls(input),
-            InflowInput::Momentum,
+            self.momentum_inflow(),
         )
     }
 
@@ -240,6 +274,22 @@ impl Component for MainRotor {
         push_telemetry(&self.rotor, &s, input.controls.collective_rad, telemetry);
         push_blade_telemetry(&self.rotor, &s, input.time_s, telemetry);
         (self.rotor.wrench_at_cg(&s), Some(wake_of(&s)))
+    }
+    /// The instantaneous hub load with blade 1 at `rotor_azimuth_rad`; the telemetry and the
+    /// wake are those of the revolution mean, as in [`Component::loads_and_wake`].
+    fn loads_at_azimuth(
+        &self,
+        input: &ComponentInput,
+        rotor_azimuth_rad: f64,
+        telemetry: &mut Vec<f64>,
+    ) -> (Wrench, Option<RotorWake>) {
+        let s = self.solve_for(input);
+        push_telemetry(&self.rotor, &s, input.controls.collective_rad, telemetry);
+        let hub = self.rotor.hub_load_at(&s, rotor_azimuth_rad);
+        (self.rotor.hub_wrench_at_cg(&hub), Some(wake_of(&s)))
+    }
+    fn as_main_rotor(&self) -> Option<&MainRotor> {
+        Some(self)
     }
 }
 
