@@ -272,11 +272,12 @@ impl Component for MainRotor {
     ) -> (Wrench, Option<RotorWake>) {
         let s = self.solve_for(input);
         push_telemetry(&self.rotor, &s, input.controls.collective_rad, telemetry);
-        push_blade_telemetry(&self.rotor, &s, input.time_s, telemetry);
+        let psi0 = blade0_azimuth_rad(&self.rotor, input.time_s);
+        push_blade_telemetry(&self.rotor, &s, psi0, telemetry);
         (self.rotor.wrench_at_cg(&s), Some(wake_of(&s)))
     }
-    /// The instantaneous hub load with blade 1 at `rotor_azimuth_rad`; the telemetry and the
-    /// wake are those of the revolution mean, as in [`Component::loads_and_wake`].
+    /// The instantaneous hub load with blade 1 at `rotor_azimuth_rad`; the telemetry (blades
+    /// drawn at that azimuth) and the wake are those of [`Component::loads_and_wake`].
     fn loads_at_azimuth(
         &self,
         input: &ComponentInput,
@@ -285,6 +286,7 @@ impl Component for MainRotor {
     ) -> (Wrench, Option<RotorWake>) {
         let s = self.solve_for(input);
         push_telemetry(&self.rotor, &s, input.controls.collective_rad, telemetry);
+        push_blade_telemetry(&self.rotor, &s, rotor_azimuth_rad, telemetry);
         let hub = self.rotor.hub_load_at(&s, rotor_azimuth_rad);
         (self.rotor.hub_wrench_at_cg(&hub), Some(wake_of(&s)))
     }
@@ -362,7 +364,8 @@ impl Component for TailRotor {
             input.controls.tail_collective_rad,
             telemetry,
         );
-        push_blade_telemetry(&self.rotor, &s, input.time_s, telemetry);
+        let psi0 = blade0_azimuth_rad(&self.rotor, input.time_s);
+        push_blade_telemetry(&self.rotor, &s, psi0, telemetry);
         self.rotor.wrench_at_cg(&s)
     }
     fn role(&self) -> ComponentRole {
@@ -396,9 +399,10 @@ pub fn blade0_azimuth_rad(rotor: &Rotor, time_s: f64) -> f64 {
     (rotor.data().rotor_speed_rad_s * time_s).rem_euclid(TAU)
 }
 
-fn push_blade_telemetry(rotor: &Rotor, s: &RotorSolution, time_s: f64, telemetry: &mut Vec<f64>) {
+/// Blade 0 at azimuth `psi0_rad`, the others following it at 2π/N.
+fn push_blade_telemetry(rotor: &Rotor, s: &RotorSolution, psi0_rad: f64, telemetry: &mut Vec<f64>) {
     let data = rotor.data();
-    let psi0 = blade0_azimuth_rad(rotor, time_s);
+    let psi0 = psi0_rad.rem_euclid(TAU);
     telemetry.push(psi0.to_degrees());
     let n = data.blade_count;
     for (b, blade) in data.blades.iter().enumerate() {

@@ -1,15 +1,13 @@
 //! One sweep case: build its scenario, fly it, summarize it as a CSV row.
 
 use super::plan::{Case, SweepPlan};
+use crate::events::Action;
 use crate::inputs::Actuators;
 use crate::scenario::Scenario;
 use crate::sim::{self, StepRecord};
+use crate::vibration::{AnalysisWindow, Axis, HARMONICS, VibrationRecorder};
+use std::collections::HashSet;
 use std::path::Path;
-
-/// Vibration harmonics in the row: n = 1 … 8 per rev.
-pub const HARMONICS: usize = 8;
-/// Axes of the vibration columns: body x, y, z and the resultant.
-pub const VIBRATION_AXES: [&str; 4] = ["x", "y", "z", "res"];
 
 /// The result columns after the parameters, in order.
 pub fn metric_columns() -> Vec<String> {
@@ -32,8 +30,8 @@ pub fn metric_columns() -> Vec<String> {
     .map(|s| s.to_string())
     .collect();
     for n in 1..=HARMONICS {
-        for axis in VIBRATION_AXES {
-            c.push(format!("vib_{n}p_{axis}_g"));
+        for axis in Axis::ALL {
+            c.push(format!("vib_{n}p_{}_g", axis.label()));
         }
     }
     c
@@ -57,8 +55,12 @@ pub(super) fn cell(value: &toml::Value) -> String {
     }
 }
 
-/// Peak excursions from the state at the start, and whether any control reached its travel.
+/// Peak excursions from the state when the damage happened (the start, unless an event
+/// damages the aircraft later), and whether any control reached its travel from then on.
 struct Excursions {
+    /// Events that apply damage; the first of them to fire restarts the measurement.
+    damage_events: HashSet<String>,
+    damaged: bool,
     start: Option<[f64; 6]>,
     peak: [f64; 6],
     saturated: bool,
@@ -75,7 +77,31 @@ fn saturation_flags() -> Vec<usize> {
 }
 
 impl Excursions {
+    fn new(scenario: &Scenario) -> Self {
+        let damage_events: HashSet<String> = scenario
+            .events
+            .events()
+            .iter()
+            .filter(|e| e.actions.iter().any(|a| matches!(a, Action::Damage(_))))
+            .map(|e| e.name.clone())
+            .collect();
+        Self {
+            damaged: damage_events.is_empty(),
+            damage_events,
+            start: None,
+            peak: [0.0; 6],
+            saturated: false,
+        }
+    }
+
     fn observe(&mut self, r: &StepRecord, flags: &[usize]) {
+        if !self.damaged {
+            if !r.events_fired.iter().any(|n| self.damage_events.contains(n)) {
+                return;
+            }
+            // Events act from the next step; the state at the firing record is the reference.
+            self.damaged = true;
+        }
         let e = r.state.euler();
         let w = r.state.omega_body_rad_s;
         let now = [e.roll_rad, e.pitch_rad, e.yaw_rad, w.x, w.y, w.z];
@@ -115,12 +141,12 @@ pub fn run_case(plan: &SweepPlan, case: &Case, log_dir: Option<&Path>) -> CaseRo
         Err(e) => return failed(e.to_string()),
     };
     let flags = saturation_flags();
-    let mut excursions = Excursions {
-        start: None,
-        peak: [0.0; 6],
-        saturated: false,
+    let mut excursions = Excursions::new(&scenario);
+    let mut vibration = VibrationRecorder::new();
+    let mut observe = |r: &StepRecord| {
+        excursions.observe(r, &flags);
+        vibration.push(r);
     };
-    let mut observe = |r: &StepRecord| excursions.observe(r, &flags);
     let outcome = match log_dir {
         Some(dir) => crate::record::record_run_observed(
             &scenario,
@@ -155,6 +181,19 @@ pub fn run_case(plan: &SweepPlan, case: &Case, log_dir: Option<&Path>) -> CaseRo
     .map(|x| number(x.to_degrees()))
     .collect();
     metrics.push((!excursions.saturated).to_string());
+    if scenario.vibration.is_some() {
+        // The last whole revolutions of the run, after the damage transients.
+        match vibration.table(AnalysisWindow::default()) {
+            Ok(table) => {
+                for n in 1..=HARMONICS {
+                    for axis in Axis::ALL {
+                        metrics.push(number(table.amplitude_g(n, axis)));
+                    }
+                }
+            }
+            Err(e) => return failed(format!("vibration analysis: {e}")),
+        }
+    }
     metrics.resize(metric_columns().len(), String::new());
     CaseRow {
         case: case.index,

@@ -38,7 +38,7 @@ mod figure;
 mod plan;
 mod table;
 
-pub use case::{CaseRow, HARMONICS, VIBRATION_AXES, run_case};
+pub use case::{CaseRow, run_case};
 pub use figure::plot_summary;
 pub use plan::{Case, KeyPath, Parameter, SweepPlan, Target};
 pub use table::{SweepOptions, SweepSummary, columns, merge, run_sweep};
