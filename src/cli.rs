@@ -310,13 +310,7 @@ fn trim(aircraft: &Path, args: &ConditionArgs, json: bool) -> Result<(), CliErro
         ))
     })?;
     let report = TrimReport::new(&model, &point, STANDARD_GRAVITY_M_S2);
-    if json {
-        let text =
-            serde_json::to_string_pretty(&report).map_err(|e| CliError::Other(e.to_string()))?;
-        print_stdout(format_args!("{text}\n"));
-    } else {
-        print_stdout(format_args!("{report}\n"));
-    }
+    emit(&report, json)?;
     Ok(())
 }
 
@@ -366,27 +360,24 @@ fn linearize(
         }
         Ok(())
     };
-    if range.is_some() {
-        if check_steps {
-            return Err(CliError::Usage(
-                "--check-steps applies to one speed, not a sweep".into(),
-            ));
-        }
-        let result = sweep(
+    let swept = || {
+        sweep(
             &model,
             &condition,
             &speeds,
             STANDARD_GRAVITY_M_S2,
             &steps,
             sas,
-        );
-        if json {
-            let text = serde_json::to_string_pretty(&result)
-                .map_err(|e| CliError::Other(e.to_string()))?;
-            print_stdout(format_args!("{text}\n"));
-        } else {
-            print_stdout(format_args!("{result}"));
+        )
+    };
+    if range.is_some() {
+        if check_steps {
+            return Err(CliError::Usage(
+                "--check-steps applies to one speed, not a sweep".into(),
+            ));
         }
+        let result = swept();
+        emit(&result, json)?;
         draw(&result)?;
         return if result.succeeded() == 0 {
             Err(CliError::Other(format!(
@@ -406,13 +397,7 @@ fn linearize(
         let closed = lin.analyse_with_sas(&model.sas).map_err(|e| failed(&e))?;
         report.sas = Some(SasReport::new(&closed));
     }
-    if json {
-        let text =
-            serde_json::to_string_pretty(&report).map_err(|e| CliError::Other(e.to_string()))?;
-        print_stdout(format_args!("{text}\n"));
-    } else {
-        print_stdout(format_args!("{report}\n"));
-    }
+    emit(&report, json)?;
     if check_steps {
         let (name, change) = step_convergence(&model, &point, STANDARD_GRAVITY_M_S2, &steps)
             .map_err(|e| failed(&e))?;
@@ -422,15 +407,19 @@ fn linearize(
         );
     }
     if plot.is_some() {
-        draw(&sweep(
-            &model,
-            &condition,
-            &speeds,
-            STANDARD_GRAVITY_M_S2,
-            &steps,
-            sas,
-        ))?;
+        draw(&swept())?;
     }
+    Ok(())
+}
+
+/// Prints `value` as pretty JSON or as its text form, each ending in one newline.
+fn emit<T: serde::Serialize + std::fmt::Display>(value: &T, json: bool) -> Result<(), CliError> {
+    let text = if json {
+        serde_json::to_string_pretty(value).map_err(|e| CliError::Other(e.to_string()))?
+    } else {
+        value.to_string()
+    };
+    print_stdout(format_args!("{}\n", text.trim_end_matches('\n')));
     Ok(())
 }
 

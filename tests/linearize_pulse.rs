@@ -15,8 +15,11 @@
 //! per-step difference that averages out to O(dt) in the response, which the SAS-on
 //! comparison bounds separately.
 
+mod linearize_support;
+use linearize_support::perturbation;
+
 use helidyn::aircraft::Model;
-use helidyn::dynamics::{IntegratorKind, RigidBodyState, STANDARD_GRAVITY_M_S2 as G};
+use helidyn::dynamics::{IntegratorKind, STANDARD_GRAVITY_M_S2 as G};
 use helidyn::inputs::{Channel, ControlInput, InputSchedule, Shape};
 use helidyn::linearize::{LinearSystem, StepSizes, linearize};
 use helidyn::scenario::Scenario;
@@ -47,24 +50,6 @@ fn pulse(amplitude_rad: f64) -> InputSchedule {
             width_s: WIDTH_S,
         },
     }])
-}
-
-/// The state as linearizer perturbations (u v w p q r φ θ ψ) from the trim.
-fn perturbation(state: &RigidBodyState, point: &TrimPoint) -> [f64; 9] {
-    let (e, e0) = (state.euler(), point.state.euler());
-    let dv = state.velocity_body_m_s - point.state.velocity_body_m_s;
-    let dw = state.omega_body_rad_s - point.state.omega_body_rad_s;
-    [
-        dv.x,
-        dv.y,
-        dv.z,
-        dw.x,
-        dw.y,
-        dw.z,
-        e.roll_rad - e0.roll_rad,
-        e.pitch_rad - e0.pitch_rad,
-        e.yaw_rad - e0.yaw_rad,
-    ]
 }
 
 /// The nonlinear run, sampled every step.

@@ -4,6 +4,9 @@
 //! of inertia, no rates at trim), and each SAS law gives a characteristic polynomial that can
 //! be written down by hand. Also the CLI's `--sas` switch and its bad input.
 
+mod linearize_support;
+use linearize_support::helidyn;
+
 use helidyn::aircraft::Model;
 use helidyn::atmosphere::{TemperatureSpec, isa};
 use helidyn::component::{BladePitch, Component, ComponentInput, Wrench};
@@ -13,7 +16,6 @@ use helidyn::linearize::{
 use helidyn::trim::{TrimCondition, TrimPoint, flight_state};
 use nalgebra::{Complex, DMatrix, Vector3};
 use std::path::Path;
-use std::process::Command;
 
 const G: f64 = 9.80665;
 const MASS_KG: f64 = 2000.0;
@@ -209,19 +211,6 @@ fn no_sas_and_a_unit_loop_gain_are_errors() {
         lin.system.augment(&bad),
         Err(SystemError::UnknownName { .. })
     ));
-}
-
-fn helidyn(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_helidyn"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 #[test]

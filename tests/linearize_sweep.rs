@@ -3,6 +3,9 @@
 //! the root-locus table, JSON and picture, and bad input (no trim, a bad range) through the CLI
 //! and the library.
 
+mod linearize_support;
+use linearize_support::helidyn;
+
 use helidyn::aircraft::Model;
 use helidyn::dynamics::STANDARD_GRAVITY_M_S2 as G;
 use helidyn::linearize::{
@@ -10,7 +13,6 @@ use helidyn::linearize::{
 };
 use helidyn::trim::{TrimCondition, TrimError};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// 1 kt = 1852/3600 m/s (the international nautical mile per hour, exact).
 const KT: f64 = 1852.0 / 3600.0;
@@ -24,21 +26,11 @@ fn sample_path() -> PathBuf {
 fn narrow_collective_text() -> String {
     let text = std::fs::read_to_string(sample_path()).unwrap();
     let line = "collective = [\"-2 deg\", \"20 deg\"]";
-    assert!(text.contains(line), "handbook-sample.toml changed: update the anchor");
+    assert!(
+        text.contains(line),
+        "handbook-sample.toml changed: update the anchor"
+    );
     text.replacen(line, "collective = [\"-2 deg\", \"7 deg\"]", 1)
-}
-
-fn helidyn(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_helidyn"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 #[test]
@@ -50,12 +42,28 @@ fn speed_ranges_parse_with_units_and_include_a_reached_end() {
     assert!((v[8] - 160.0 * KT).abs() < 1e-12, "{}", v[8]);
     assert!((v[1] - 20.0 * KT).abs() < 1e-12);
     // Mixed units; an END that the steps do not reach exactly is not added.
-    let v = SpeedRange::parse("10 m/s .. 100ft/s : 2m/s").unwrap().speeds();
-    assert_eq!(v, vec![10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 22.0, 24.0, 26.0, 28.0, 30.0]);
+    let v = SpeedRange::parse("10 m/s .. 100ft/s : 2m/s")
+        .unwrap()
+        .speeds();
+    assert_eq!(
+        v,
+        vec![
+            10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 22.0, 24.0, 26.0, 28.0, 30.0
+        ]
+    );
     // A step that lands on END after rounding (0.1 is not exact in binary) still includes it.
-    assert_eq!(SpeedRange::parse("0m/s..1m/s:0.1m/s").unwrap().speeds().len(), 11);
+    assert_eq!(
+        SpeedRange::parse("0m/s..1m/s:0.1m/s")
+            .unwrap()
+            .speeds()
+            .len(),
+        11
+    );
     // One point.
-    assert_eq!(SpeedRange::parse("80kt..80kt:10kt").unwrap().speeds().len(), 1);
+    assert_eq!(
+        SpeedRange::parse("80kt..80kt:10kt").unwrap().speeds().len(),
+        1
+    );
     assert!(SpeedRange::is_range("0kt..1kt:1kt") && !SpeedRange::is_range("80kt"));
 }
 
@@ -78,7 +86,9 @@ fn bad_speed_ranges_say_what_is_wrong() {
             "{text}: {e}"
         );
     }
-    let e = SpeedRange::parse("0kt..1000kt:0.01kt").unwrap_err().to_string();
+    let e = SpeedRange::parse("0kt..1000kt:0.01kt")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains(&MAX_SWEEP_POINTS.to_string()), "{e}");
 }
 
@@ -157,7 +167,12 @@ fn cli_sweep_prints_a_table_json_and_a_picture() {
     assert_eq!(code, 0, "{stderr}");
     let rows: Vec<&str> = stdout
         .lines()
-        .filter(|l| l.trim_start().chars().next().is_some_and(|c| c.is_ascii_digit()))
+        .filter(|l| {
+            l.trim_start()
+                .chars()
+                .next()
+                .is_some_and(|c| c.is_ascii_digit())
+        })
         .collect();
     assert_eq!(rows.len(), 9, "{stdout}");
     assert!(rows[8].trim_start().starts_with("160.0"), "{}", rows[8]);
@@ -227,7 +242,10 @@ fn cli_bad_input_exits_non_zero_with_the_reason() {
         "locus.jpg",
     ]);
     assert_eq!(code, 2);
-    assert!(stderr.contains("locus.jpg") && stderr.contains(".svg or .png"), "{stderr}");
+    assert!(
+        stderr.contains("locus.jpg") && stderr.contains(".svg or .png"),
+        "{stderr}"
+    );
     // --check-steps is for one speed.
     let (code, _, stderr) = helidyn(&[
         "linearize",

@@ -4,10 +4,13 @@
 //! gravity, kinematic and Euler-equation terms. Also step convergence, a pulse response
 //! against the nonlinear simulation, unit conversions, bad input and the JSON shape.
 
+mod linearize_support;
+use linearize_support::perturbation;
+
 use helidyn::aircraft::Model;
 use helidyn::atmosphere::{TemperatureSpec, isa};
 use helidyn::component::{BladePitch, Component, ComponentInput, ConstantLoad, Wrench};
-use helidyn::dynamics::{IntegratorKind, MassProperties, RigidBodyState};
+use helidyn::dynamics::{IntegratorKind, MassProperties};
 use helidyn::inputs::{Channel, ControlInput, InputSchedule, Shape};
 use helidyn::linearize::{
     HandbookLongitudinal, LinearSystem, LinearizationReport, LinearizeError, StepSizes, linearize,
@@ -428,25 +431,6 @@ fn scenario(model: Model, point: &TrimPoint, duration_s: f64, dt_s: f64) -> Scen
             point.controls,
         )
     }
-}
-
-/// The nonlinear run's state as linearizer perturbations (u v w p q r φ θ ψ) from `point`.
-fn perturbation(state: &RigidBodyState, point: &TrimPoint) -> [f64; 9] {
-    let e = state.euler();
-    let e0 = point.state.euler();
-    let dv = state.velocity_body_m_s - point.state.velocity_body_m_s;
-    let dw = state.omega_body_rad_s - point.state.omega_body_rad_s;
-    [
-        dv.x,
-        dv.y,
-        dv.z,
-        dw.x,
-        dw.y,
-        dw.z,
-        e.roll_rad - e0.roll_rad,
-        e.pitch_rad - e0.pitch_rad,
-        e.yaw_rad - e0.yaw_rad,
-    ]
 }
 
 /// Nonlinear response to a B₁ pulse of `pulse_rad` for `width_s`, sampled every step.

@@ -365,21 +365,25 @@ impl Linearization {
         Ok(self.system.residualize(&fast)?)
     }
 
+    /// The speed that makes velocity perturbations comparable with angles in mode shapes: the
+    /// trim's, at least [`MODE_REFERENCE_SPEED_FLOOR_M_S`].
+    pub fn mode_reference_speed_m_s(&self) -> f64 {
+        self.trim
+            .state
+            .velocity_body_m_s
+            .norm()
+            .max(MODE_REFERENCE_SPEED_FLOOR_M_S)
+    }
+
     /// Characteristic equations of the coupled and uncoupled systems, and the named modes.
     pub fn analyse(&self) -> Result<Analysis, LinearizeError> {
         let coupled = CharacteristicEquation::of(&self.system)?;
         let rigid = self.quasi_static()?;
-        let reference = self
-            .trim
-            .state
-            .velocity_body_m_s
-            .norm()
-            .max(MODE_REFERENCE_SPEED_FLOOR_M_S);
         let modes = name_modes(
             &self.system.a,
             &self.system.state_names,
             &coupled.roots,
-            reference,
+            self.mode_reference_speed_m_s(),
         )?;
         Ok(Analysis {
             longitudinal: CharacteristicEquation::of(&rigid.subsystem(&LONGITUDINAL_STATES)?)?,

@@ -22,9 +22,7 @@
 use super::jacobian::CONTROLS;
 use super::modes::{Mode, name_modes};
 use super::system::{Compensator, LinearSystem};
-use super::{
-    CharacteristicEquation, Linearization, LinearizeError, MODE_REFERENCE_SPEED_FLOOR_M_S,
-};
+use super::{CharacteristicEquation, Linearization, LinearizeError};
 use crate::inputs::Channel;
 use crate::sas::{Measurements, Sas};
 use nalgebra::{DMatrix, Vector3};
@@ -149,13 +147,12 @@ impl Linearization {
     pub fn analyse_with_sas(&self, sas: &Sas) -> Result<SasAnalysis, LinearizeError> {
         let system = self.with_sas(sas)?;
         let equation = CharacteristicEquation::of(&system)?;
-        let reference = self
-            .trim
-            .state
-            .velocity_body_m_s
-            .norm()
-            .max(MODE_REFERENCE_SPEED_FLOOR_M_S);
-        let modes = name_modes(&system.a, &system.state_names, &equation.roots, reference)?;
+        let modes = name_modes(
+            &system.a,
+            &system.state_names,
+            &equation.roots,
+            self.mode_reference_speed_m_s(),
+        )?;
         // The law at the trim: references captured there, as for a SAS engaged at the trim.
         let at_trim =
             Measurements::from_rigid_body(&self.trim.state, Vector3::zeros(), Vector3::zeros());

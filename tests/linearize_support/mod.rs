@@ -1,0 +1,39 @@
+//! Shared set-up for the linearizer's tests (a test crate of its own per file, so each
+//! includes this with `mod linearize_support;` and uses what it needs).
+#![allow(dead_code)]
+
+use helidyn::dynamics::RigidBodyState;
+use helidyn::trim::TrimPoint;
+use std::process::Command;
+
+/// Runs the built `helidyn` from the repository root: (exit code, stdout, stderr).
+pub fn helidyn(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_helidyn"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// A simulated state as linearizer perturbations (u v w p q r φ θ ψ) from the trim.
+pub fn perturbation(state: &RigidBodyState, point: &TrimPoint) -> [f64; 9] {
+    let (e, e0) = (state.euler(), point.state.euler());
+    let dv = state.velocity_body_m_s - point.state.velocity_body_m_s;
+    let dw = state.omega_body_rad_s - point.state.omega_body_rad_s;
+    [
+        dv.x,
+        dv.y,
+        dv.z,
+        dw.x,
+        dw.y,
+        dw.z,
+        e.roll_rad - e0.roll_rad,
+        e.pitch_rad - e0.pitch_rad,
+        e.yaw_rad - e0.yaw_rad,
+    ]
+}
