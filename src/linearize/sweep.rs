@@ -80,7 +80,7 @@ impl SpeedRange {
         if range.end_m_s < range.start_m_s {
             return Err(err("END is below START".into()));
         }
-        if !(range.step_m_s > 0.0) {
+        if range.step_m_s.is_nan() || range.step_m_s <= 0.0 {
             return Err(err("STEP must be positive".into()));
         }
         let n = range.count();
