@@ -9,6 +9,10 @@
 //! handbook-single-rotor.md N§3.2) with the derivatives measured on the full model instead of
 //! built up component by component (§7), so every coupling the model has is kept.
 //!
+//! With the aircraft's SAS closed ([`Linearization::analyse_with_sas`], module `sas`), the
+//! system grows by the SAS states; [`sweep`] trims and linearizes over a range of speeds for a
+//! root-locus table, and [`draw_root_locus`] draws it.
+//!
 //! ```no_run
 //! use helidyn::aircraft::Model;
 //! use helidyn::dynamics::STANDARD_GRAVITY_M_S2;
