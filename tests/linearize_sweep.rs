@@ -3,6 +3,9 @@
 //! the root-locus table, JSON and picture, and bad input (no trim, a bad range) through the CLI
 //! and the library.
 
+mod linearize_support;
+use linearize_support::helidyn;
+
 use helidyn::aircraft::Model;
 use helidyn::dynamics::STANDARD_GRAVITY_M_S2 as G;
 use helidyn::linearize::{
@@ -10,7 +13,6 @@ use helidyn::linearize::{
 };
 use helidyn::trim::{TrimCondition, TrimError};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// 1 kt = 1852/3600 m/s (the international nautical mile per hour, exact).
 const KT: f64 = 1852.0 / 3600.0;
@@ -29,19 +31,6 @@ fn narrow_collective_text() -> String {
         "handbook-sample.toml changed: update the anchor"
     );
     text.replacen(line, "collective = [\"-2 deg\", \"7 deg\"]", 1)
-}
-
-fn helidyn(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_helidyn"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 #[test]
