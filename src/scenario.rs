@@ -201,6 +201,16 @@ pub struct Scenario {
     pub sas_engaged: bool,
 }
 
+/// A rate that must be positive and finite, Hz.
+fn positive_hz(key: &str, rate: Frequency) -> Result<f64, KeyError> {
+    let hz = rate.si();
+    if hz > 0.0 && hz.is_finite() {
+        Ok(hz)
+    } else {
+        Err(KeyError::new(key, format!("must be positive, got {hz} Hz")))
+    }
+}
+
 fn or_zero<T: Copy>(x: Option<T>, si: impl Fn(T) -> f64) -> f64 {
     x.map(si).unwrap_or(0.0)
 }
@@ -245,29 +255,11 @@ impl ScenarioSpec {
         }
         let log_every_steps = match self.log.rate {
             None => 1,
-            Some(rate) => {
-                let hz = rate.si();
-                if !(hz > 0.0 && hz.is_finite()) {
-                    return Err(KeyError::new(
-                        "log.rate",
-                        format!("must be positive, got {hz} Hz"),
-                    ));
-                }
-                ((1.0 / (hz * dt_s)).round() as u64).max(1)
-            }
+            Some(rate) => ((1.0 / (positive_hz("log.rate", rate)? * dt_s)).round() as u64).max(1),
         };
         let scene_rate_hz = match self.log.scene_rate {
             None => DEFAULT_SCENE_RATE_HZ,
-            Some(rate) => {
-                let hz = rate.si();
-                if !(hz > 0.0 && hz.is_finite()) {
-                    return Err(KeyError::new(
-                        "log.scene_rate",
-                        format!("must be positive, got {hz} Hz"),
-                    ));
-                }
-                hz
-            }
+            Some(rate) => positive_hz("log.scene_rate", rate)?,
         };
         let temperature = match (self.atmosphere.temperature, self.atmosphere.isa_offset) {
             (Some(_), Some(_)) => {
