@@ -8,14 +8,14 @@
 //!    body coordinates or station/butt line/water line);
 //! 2. physical models, each behind one narrow interface ([`component::Component`]):
 //!    [`atmosphere`], [`rotor`] (with blade [`damage`]), [`airframe`], generic body loads in
-//!    [`component`]; the
-//!    flight-control stages: scripted [`inputs`] and actuators, [`sas`], [`events`], and the
-//!    wind ([`turbulence`]);
+//!    [`component`]; the flight-control stages: scripted [`inputs`] and actuators, [`sas`],
+//!    [`events`], and the wind ([`turbulence`]);
 //! 3. propagation: [`dynamics`] (6-DOF equations, rapier and RK4 integrators); analysis about
 //!    an equilibrium: [`trim`], then [`linearize`] (A, B, derivatives, roots, modes);
 //! 4. the executive [`sim`], which calls the stages in a fixed order each step;
 //! 5. output: [`record`] (run → log messages), [`log`] (MCAP writer and reader), [`plot`]
-//!    (time-history figures from a log).
+//!    (time-history figures from a log), [`vibration`] (n/rev vibration at a station, from a
+//!    run or from the harmonic solution).
 //!
 //! The command-line front end is in [`cli`].
 

@@ -27,8 +27,8 @@ pub use spec::{ActionSpec, EventSpec, build_events};
 
 use crate::inputs::{Channel, ControlInput, Shape};
 
-/// What to do about damage: a named case from the aircraft's damage cases, or data for the
-/// damage model (opaque here).
+/// What to do about damage: a named case from the scenario's `[damage_cases]`, or one damage
+/// entry's table (opaque here; [`crate::damage::spec`] reads it).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Damage {
     Case(String),

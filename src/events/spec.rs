@@ -14,7 +14,7 @@
 //!   { type = "disengage_sas", channel = "pitch" },
 //!   { type = "add_control", channel = "lat_cyclic", value = "-1 deg" },
 //!   { type = "add_input", input = { channel = "lon_cyclic", shape = "pulse", amplitude = "1 deg", width = "0.5 s" } },
-//!   { type = "damage", case = "blade_1_tip_loss" },     # or data = { … } for the damage model
+//!   { type = "damage", case = "blade_1_tip_loss" },     # or data = { blade = 1, tip_loss = 0.3 }
 //!   { type = "stop", reason = "roll limit" },
 //! ]
 //! ```
