@@ -281,3 +281,67 @@ fn bad_sweep_files_name_the_file_and_key() {
     assert_eq!(code, 2, "{stderr}");
     assert!(stderr.contains("--shard"), "{stderr}");
 }
+
+/// The shipped RTVIB-compatible tip-loss sweep, three of its cases: each row's vibration is the
+/// one the same case gives when flown alone and analysed from its log (`helidyn run` +
+/// `helidyn vibration`'s reader), and the trend is RTVIB's Figure 2 (seed 001 §4): identical
+/// blades give no 1/rev, the 1/rev grows with the tip loss and dominates 2/rev–5/rev at 48 %.
+/// (The sizes against RTVIB are the damage tests' business: tests/rtvib_example.rs.)
+#[test]
+fn tip_loss_rows_are_the_single_runs_vibration() {
+    use helidyn::vibration::{AnalysisWindow, Axis, from_log};
+    let dir = tempfile::tempdir().unwrap();
+    let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/uh60a-rtvib-tip-loss-48.toml");
+    let sweep = dir.path().join("sweep.toml");
+    std::fs::write(
+        &sweep,
+        format!(
+            "scenario = {:?}\n[[parameters]]\nkey = \"damage[0].tip_loss\"\nname = \"tip_loss\"\nvalues = [0.0, 0.24, 0.48]\n",
+            base.display().to_string()
+        ),
+    )
+    .unwrap();
+    let plan = SweepPlan::load(&sweep).unwrap();
+    let out = dir.path().join("out.csv");
+    run_sweep(&plan, &options(out.clone())).unwrap();
+    let header = columns(&plan);
+    let at = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let table = rows(&out);
+    let g = |row: &[String], n: usize, axis: &str| -> f64 {
+        row[at(&format!("vib_{n}p_{axis}_g"))].parse().unwrap()
+    };
+    for row in &table {
+        assert_eq!(row[1], "ok", "{row:?}");
+        let text = std::fs::read_to_string(&base).unwrap().replace(
+            "tip_loss = 0.48",
+            &format!("tip_loss = {}", row[at("tip_loss")]),
+        );
+        let alone = Scenario::from_text(&base, text, None).unwrap();
+        let log = dir.path().join(format!("case-{}.mcap", row[0]));
+        helidyn::record::record_run(&alone, &log, &mut |_| {}).unwrap();
+        let from_log = from_log(&log, None, AnalysisWindow::default()).unwrap();
+        for n in 1..=8 {
+            for axis in Axis::ALL {
+                // The CSV carries 6 decimals.
+                let single = from_log.amplitude_g(n, axis);
+                assert!(
+                    (g(row, n, axis.label()) - single).abs() < 1e-6,
+                    "{row:?}: {n}/rev {}: {single}",
+                    axis.label()
+                );
+            }
+        }
+    }
+    let res = |i: usize, n: usize| g(&table[i], n, "res");
+    // Identical blades: no 1/rev beyond the start transient's trace (the 4/rev is ~0.08 g).
+    assert!(res(0, 1) < 0.1 * res(0, 4), "undamaged 1/rev {}", res(0, 1));
+    assert!(res(0, 1) < res(1, 1) && res(1, 1) < res(2, 1));
+    for n in 2..=5 {
+        assert!(
+            res(2, n) < res(2, 1),
+            "48 %: {n}/rev {} against 1/rev {}",
+            res(2, n),
+            res(2, 1)
+        );
+    }
+}

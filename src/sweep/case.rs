@@ -96,7 +96,11 @@ impl Excursions {
 
     fn observe(&mut self, r: &StepRecord, flags: &[usize]) {
         if !self.damaged {
-            if !r.events_fired.iter().any(|n| self.damage_events.contains(n)) {
+            if !r
+                .events_fired
+                .iter()
+                .any(|n| self.damage_events.contains(n))
+            {
                 return;
             }
             // Events act from the next step; the state at the firing record is the reference.
