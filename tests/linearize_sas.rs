@@ -227,10 +227,11 @@ fn cli_sas_on_reports_the_augmented_system() {
     assert_eq!(code, 0, "{stderr}");
     let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     let sas = &v["sas"];
-    // Two lagged dampers: nine aircraft states and two lag states.
+    // Two first-order lagged-rate devices (the handbook law with D₂ = 0): nine aircraft states
+    // and one state per device.
     let states = sas["states"].as_array().unwrap();
     assert_eq!(states.len(), 11);
-    assert_eq!(states[9], "sas.pitch_damper.lag_state_rad");
+    assert_eq!(states[9], "sas.pitch_damper.state_rad");
     assert_eq!(sas["A"].as_array().unwrap().len(), 11);
     assert_eq!(sas["eigenvalues"].as_array().unwrap().len(), 11);
     assert!(sas["characteristic_equation"]["coefficients"].is_array());
