@@ -48,7 +48,7 @@ pub struct CaseRow {
 }
 
 /// A parameter value as its CSV cell: strings without quotes, numbers as TOML writes them.
-pub(super) fn cell(value: &toml::Value) -> String {
+fn cell(value: &toml::Value) -> String {
     match value {
         toml::Value::String(s) => s.clone(),
         other => other.to_string(),
@@ -130,11 +130,11 @@ fn number(x: f64) -> String {
 /// Builds, flies and summarizes one case. Never fails: a case that cannot be built, does not
 /// trim or diverges is a row whose status says why.
 pub fn run_case(plan: &SweepPlan, case: &Case, log_dir: Option<&Path>) -> CaseRow {
-    let parameters = case.values.iter().map(cell).collect();
+    let parameters: Vec<String> = case.values.iter().map(cell).collect();
     let failed = |why: String| CaseRow {
         case: case.index,
         status: format!("failed: {}", why.replace(['\n', '\r'], " ")),
-        parameters: case.values.iter().map(cell).collect(),
+        parameters: parameters.clone(),
         metrics: vec![String::new(); metric_columns().len()],
     };
     let scenario = match plan

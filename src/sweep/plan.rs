@@ -1,7 +1,7 @@
 //! The sweep file → the list of cases, each a set of key replacements on the base scenario.
 
 use crate::aircraft::AircraftSpec;
-use crate::input::{InputError, KeyError, parse_toml};
+use crate::input::{InputError, KeyError, load_toml, parse_toml};
 use crate::scenario::ScenarioSpec;
 use rand_chacha::ChaCha20Rng;
 use rand_chacha::rand_core::{Rng, SeedableRng};
@@ -196,13 +196,6 @@ fn with_unit(x: f64, unit: &Option<String>) -> Value {
     }
 }
 
-fn read_table(path: &Path, what: &str) -> Result<(String, Table), InputError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| InputError::new(path, "", format!("cannot read {what}: {e}")))?;
-    let table = parse_toml::<Table>(path, &text)?;
-    Ok((text, table))
-}
-
 impl ParameterSpec {
     fn axis(&self, key: &str) -> Result<Axis, KeyError> {
         let given = [
@@ -286,7 +279,7 @@ impl SweepPlan {
                 format!("no scenario file at {}", scenario_path.display()),
             ));
         }
-        let (_, scenario) = read_table(&scenario_path, "the scenario")?;
+        let scenario: Table = load_toml(&scenario_path)?;
         let aircraft_name = match scenario.get("aircraft") {
             Some(Value::String(s)) => s.clone(),
             _ => {
@@ -301,7 +294,7 @@ impl SweepPlan {
             .parent()
             .unwrap_or(Path::new("."))
             .join(aircraft_name);
-        let (_, aircraft) = read_table(&aircraft_path, "the aircraft file")?;
+        let aircraft: Table = load_toml(&aircraft_path)?;
 
         let mut set = Vec::new();
         for (key, value) in &spec.set {
