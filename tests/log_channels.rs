@@ -11,27 +11,24 @@ fn repo(path: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
 }
 
-/// The first 0.1 s of the default scenario, on an aircraft with or without edits.
+/// The first 0.1 s of the default scenario, on an aircraft with or without edits, with a
+/// `[vibration]` table: periodic rotor forcing adds the `/vibration` channel (and makes the
+/// main rotor's hub load instantaneous) to everything a run writes.
 fn short_run(dir: &Path, edit: Option<(&str, &str)>) -> PathBuf {
-    let scenario_path = repo("scenarios/handbook-b1c-pulse.toml");
-    let scenario = match edit {
-        None => Scenario::load(&scenario_path).unwrap(),
-        Some((anchor, insert)) => {
-            let aircraft =
-                std::fs::read_to_string(repo("scenarios/aircraft/handbook-sample.toml")).unwrap();
-            assert_eq!(aircraft.matches(anchor).count(), 1);
-            let aircraft_dir = dir.join("aircraft");
-            std::fs::create_dir_all(&aircraft_dir).unwrap();
-            std::fs::write(
-                aircraft_dir.join("handbook-sample.toml"),
-                aircraft.replacen(anchor, &format!("{insert}\n{anchor}"), 1),
-            )
-            .unwrap();
-            let copy = dir.join("scenario.toml");
-            std::fs::copy(&scenario_path, &copy).unwrap();
-            Scenario::load(&copy).unwrap()
-        }
-    };
+    let mut aircraft =
+        std::fs::read_to_string(repo("scenarios/aircraft/handbook-sample.toml")).unwrap();
+    if let Some((anchor, insert)) = edit {
+        assert_eq!(aircraft.matches(anchor).count(), 1);
+        aircraft = aircraft.replacen(anchor, &format!("{insert}\n{anchor}"), 1);
+    }
+    let aircraft_dir = dir.join("aircraft");
+    std::fs::create_dir_all(&aircraft_dir).unwrap();
+    std::fs::write(aircraft_dir.join("handbook-sample.toml"), aircraft).unwrap();
+    let mut text = std::fs::read_to_string(repo("scenarios/handbook-b1c-pulse.toml")).unwrap();
+    text.push_str("\n[vibration]\n");
+    let copy = dir.join("scenario.toml");
+    std::fs::write(&copy, text).unwrap();
+    let scenario = Scenario::load(&copy).unwrap_or_else(|e| panic!("{e}"));
     let scenario = Scenario {
         steps: 100,
         ..scenario
@@ -106,8 +103,8 @@ fn doc_rows() -> Vec<(String, String, Vec<String>)> {
 #[test]
 fn the_channel_table_lists_every_topic_and_field_of_a_run() {
     let dir = tempfile::tempdir().unwrap();
-    // Pitt-Peters inflow adds /component_states; a per-blade override is drawn differently
-    // but writes the same fields.
+    // Pitt-Peters inflow adds /component_states, the [vibration] table /vibration; a per-blade
+    // override is drawn differently but writes the same fields.
     let log = short_run(
         dir.path(),
         Some((
@@ -118,7 +115,9 @@ fn the_channel_table_lists_every_topic_and_field_of_a_run() {
     let rows = doc_rows();
     assert!(rows.len() >= 15, "{} rows", rows.len());
     let logged = channels(&log);
-    assert!(logged.contains_key("/component_states") && logged.contains_key("/scene"));
+    for topic in ["/component_states", "/scene", "/vibration"] {
+        assert!(logged.contains_key(topic), "the run writes no {topic}");
+    }
     for (topic, (schema, fields)) in &logged {
         // Top-level names of flattened sub-messages (`translation.x` → `translation`).
         let tops: BTreeSet<&str> = fields
@@ -207,6 +206,8 @@ fn the_foxglove_layout_refers_only_to_what_a_run_writes() {
         assert!(kinds.contains(kind), "no {kind} panel");
     }
 
+    // Against a run with periodic rotor forcing, which writes every topic the layout plots
+    // (the cockpit vibration panel stays empty in runs without it).
     let dir = tempfile::tempdir().unwrap();
     let logged = channels(&short_run(dir.path(), None));
     let mut paths = Vec::new();

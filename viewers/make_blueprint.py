@@ -29,6 +29,10 @@ from rerun.blueprint.encodings import ComponentSourceKind, VisualizerComponentMa
 
 APPLICATION_ID = "helidyn"
 
+# Entities a run writes only with periodic rotor forcing (blade damage or a `[vibration]`
+# table); their views stay empty in other runs.
+FORCING_ONLY = {"/vibration"}
+
 # (view title, entity, schema, fields): each field is a `double` of the channel's message.
 VIEWS: list[tuple[str, str, str, list[str]]] = [
     ("Attitude (deg)", "/derived", "helidyn.Derived", ["phi_deg", "theta_deg", "psi_deg"]),
@@ -52,6 +56,18 @@ VIEWS: list[tuple[str, str, str, list[str]]] = [
         "/derived",
         "helidyn.Derived",
         ["specific_force_x_m_s2", "specific_force_y_m_s2", "specific_force_z_m_s2"],
+    ),
+    (
+        "Cockpit vibration (g)",
+        "/vibration",
+        "helidyn.Vibration",
+        ["station_x_g", "station_y_g", "station_z_g"],
+    ),
+    (
+        "Main rotor hub force on the airframe, rotor frame (N)",
+        "/components/main_rotor",
+        "helidyn.components.MainRotor",
+        ["hub_force_x_n", "hub_force_y_n", "hub_force_z_n"],
     ),
     (
         "Main rotor thrust (N) and power (W)",

@@ -4,7 +4,7 @@
 use super::data::Rotation;
 use super::data::RotorData;
 use super::inflow::InflowDistribution;
-use super::solution::RotorSolution;
+use super::solution::{HubLoad, RotorSolution};
 use super::solver::{InflowInput, Rotor, RotorControls};
 use crate::airframe::Downwash;
 use crate::component::{
@@ -16,8 +16,12 @@ use std::f64::consts::TAU;
 
 /// Telemetry fields of both rotor components, in order (units in the names; flapping in the
 /// handbook's form β = a₀ − a₁ cos ψ − b₁ sin ψ relative to the hub plane; hub moments and
-/// forces in the rotor frame).
-pub const ROTOR_TELEMETRY: [&str; 20] = [
+/// forces in the rotor frame). The first twenty are revolution means; the last six
+/// (`hub_force_*`, `hub_moment_*`) are the hub load the airframe receives at this instant,
+/// rotor frame about the hub centre: the same mean in a run without periodic forcing, the
+/// instantaneous n/rev load of every blade at its azimuth ([`Rotor::hub_load_at`], blade 0 at
+/// `azimuth_deg`) in a run with it ([`Component::loads_at_azimuth`]).
+pub const ROTOR_TELEMETRY: [&str; 26] = [
     "thrust_n",
     "h_force_n",
     "y_force_n",
@@ -38,6 +42,12 @@ pub const ROTOR_TELEMETRY: [&str; 20] = [
     "solver_iterations",
     "solver_converged",
     "collective_75_deg",
+    "hub_force_x_n",
+    "hub_force_y_n",
+    "hub_force_z_n",
+    "hub_moment_x_nm",
+    "hub_moment_y_nm",
+    "hub_moment_z_nm",
 ];
 
 /// Collective pitch of blade 0 at 0.75 R (the handbook's θ₇₅): θ₀ plus the blade's pitch offset
@@ -48,7 +58,15 @@ fn collective_75_rad(rotor: &Rotor, collective_rad: f64) -> f64 {
     })
 }
 
-fn push_telemetry(rotor: &Rotor, s: &RotorSolution, collective_rad: f64, telemetry: &mut Vec<f64>) {
+/// The [`ROTOR_TELEMETRY`] values; `applied` is the hub load handed to the airframe (the mean
+/// `s.hub`, or the instantaneous load with periodic forcing).
+fn push_telemetry(
+    rotor: &Rotor,
+    s: &RotorSolution,
+    applied: &HubLoad,
+    collective_rad: f64,
+    telemetry: &mut Vec<f64>,
+) {
     // Blade 0 stands for the rotor; per-blade values are available from `Rotor::blade_flap`.
     let f = rotor.blade_flap(s, 0);
     let (a0, a1, b1) = f.map_or((0.0, 0.0, 0.0), |f| (f.a0_rad(), f.a1_rad(), f.b1_rad()));
@@ -73,6 +91,12 @@ fn push_telemetry(rotor: &Rotor, s: &RotorSolution, collective_rad: f64, telemet
         s.iterations as f64,
         if s.converged { 1.0 } else { 0.0 },
         collective_75_rad(rotor, collective_rad).to_degrees(),
+        applied.force_n.x,
+        applied.force_n.y,
+        applied.force_n.z,
+        applied.moment_nm.x,
+        applied.moment_nm.y,
+        applied.moment_nm.z,
     ]);
 }
 
@@ -271,7 +295,13 @@ impl Component for MainRotor {
         telemetry: &mut Vec<f64>,
     ) -> (Wrench, Option<RotorWake>) {
         let s = self.solve_for(input);
-        push_telemetry(&self.rotor, &s, input.controls.collective_rad, telemetry);
+        push_telemetry(
+            &self.rotor,
+            &s,
+            &s.hub,
+            input.controls.collective_rad,
+            telemetry,
+        );
         let psi0 = blade0_azimuth_rad(&self.rotor, input.time_s);
         push_blade_telemetry(&self.rotor, &s, psi0, telemetry);
         (self.rotor.wrench_at_cg(&s), Some(wake_of(&s)))
@@ -285,9 +315,15 @@ impl Component for MainRotor {
         telemetry: &mut Vec<f64>,
     ) -> (Wrench, Option<RotorWake>) {
         let s = self.solve_for(input);
-        push_telemetry(&self.rotor, &s, input.controls.collective_rad, telemetry);
-        push_blade_telemetry(&self.rotor, &s, rotor_azimuth_rad, telemetry);
         let hub = self.rotor.hub_load_at(&s, rotor_azimuth_rad);
+        push_telemetry(
+            &self.rotor,
+            &s,
+            &hub,
+            input.controls.collective_rad,
+            telemetry,
+        );
+        push_blade_telemetry(&self.rotor, &s, rotor_azimuth_rad, telemetry);
         (self.rotor.hub_wrench_at_cg(&hub), Some(wake_of(&s)))
     }
     fn as_main_rotor(&self) -> Option<&MainRotor> {
@@ -361,6 +397,7 @@ impl Component for TailRotor {
         push_telemetry(
             &self.rotor,
             &s,
+            &s.hub,
             input.controls.tail_collective_rad,
             telemetry,
         );

@@ -277,14 +277,18 @@ def check_scene(channels: dict[str, Channel], damaged_blade: bool) -> None:
     )
 
 
-def check_blueprint_fields(channels: dict[str, Channel]) -> None:
-    """Step 4: every field the Rerun blueprint plots is a double of the mapped channel."""
+def check_blueprint_fields(channels: dict[str, Channel], damaged_blade: bool) -> None:
+    """Step 4: every field the Rerun blueprint plots is a double of the mapped channel. The
+    views of channels written only with periodic rotor forcing are required in the damage
+    run (which has a `[vibration]` table) and skipped in others."""
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent.parent / "viewers"))
-    from make_blueprint import VIEWS  # noqa: E402  (the blueprint's own list)
+    from make_blueprint import FORCING_ONLY, VIEWS  # noqa: E402  (the blueprint's own list)
 
     count = 0
     for title, entity, schema, fields in VIEWS:
         c = channels.get(entity)
+        if c is None and entity in FORCING_ONLY and not damaged_blade:
+            continue
         if c is None or c.schema_name != schema:
             fail(f"blueprint view {title!r}: no channel {entity} of {schema} in the log")
             continue
@@ -351,7 +355,7 @@ def main() -> int:
         except (ValueError, TypeError, AttributeError, IndexError) as error:
             fail(f"{c.topic}: unexpected .rrd contents: {error}")
     check_scene(channels, damaged_blade)
-    check_blueprint_fields(channels)
+    check_blueprint_fields(channels, damaged_blade)
     return report()
 
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A damage run for the viewer check: the default scenario (handbook sample, B1c pulse at
 # 207 ft/s) shortened to 3 s, on a copy of the handbook sample whose main-rotor blade 1 is
-# overridden to 18 ft (R = 22 ft) with 0.5° more pitch.
+# overridden to 18 ft (R = 22 ft) with 0.5° more pitch, flown with periodic rotor forcing.
 #
 #   tests/viewers/damaged_blade_run.sh OUT.mcap    (needs target/release/helidyn)
 set -euo pipefail
@@ -17,4 +17,7 @@ sed '/^shaft_tilt = 0 /i blades = [{}, { radius = "18 ft", pitch_offset = "0.5 d
 grep -q '^blades = ' "$work/aircraft/handbook-sample.toml"
 sed 's/^duration = .*/duration = "3 s"/' "$root/scenarios/handbook-b1c-pulse.toml" \
     | grep -v '^path = ' > "$work/damaged-blade.toml"
+# Periodic forcing: every blade's root loads at its azimuth reach the hub each step, and the
+# cockpit (here the c.g.: the handbook sample has none) vibration is logged on /vibration.
+printf '\n[vibration]\n' >> "$work/damaged-blade.toml"
 "$root/target/release/helidyn" run "$work/damaged-blade.toml" -o "$out"

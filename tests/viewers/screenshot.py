@@ -12,8 +12,10 @@ virtualenv and the Debian packages: Xvfb and Mesa's software Vulkan driver, lava
    recording is shown, nothing is loading and the active blueprint is the shipped one (its views
    by name), and checks that no view reports a problem;
 3. saves screenshots until one is not blank (the plots fill in as the viewer fetches chunks on
-   demand, within `SETTLE_S`): the blueprint's eight time-series views are a 2 × 4 grid, and
-   each cell must hold coloured pixels (plotted lines; the viewer's own chrome is grey).
+   demand, within `SETTLE_S`): the blueprint's time-series views are a grid of two columns,
+   and each cell must hold coloured pixels (plotted lines; the viewer's own chrome is grey).
+   The log must be one with periodic rotor forcing (CI uses the damaged-blade run), or the
+   cockpit-vibration cell stays empty.
    Measured on the default run: 1.2-12.6 % of each cell's pixels are coloured; the same
    blueprint on a recording without data gives 0.0 % in every cell and 0.05 % over the whole
    window. A cell passes at 0.3 %.
@@ -39,7 +41,8 @@ BLUEPRINT = HERE.parent.parent / "viewers" / "helidyn.rbl"
 sys.path.insert(0, str(BLUEPRINT.parent))
 from make_blueprint import VIEWS  # noqa: E402  (the blueprint's own list of views)
 WINDOW = (1400, 900)
-GRID_ROWS, GRID_COLUMNS = 4, 2
+GRID_COLUMNS = 2
+GRID_ROWS = -(-len(VIEWS) // GRID_COLUMNS)
 # The grid's share of the window height: below the top bar (4 %), above the events view and the
 # time panel (from 81 %), for the blueprint's row shares 5 : 1.
 GRID_TOP, GRID_BOTTOM = 0.04, 0.81
