@@ -220,6 +220,9 @@ pub struct Scenario {
     /// Periodic rotor forcing and the vibration channel; `None`: the rotors' revolution-mean
     /// loads only (the quasi-static flight model).
     pub vibration: Option<VibrationSettings>,
+    /// The steady condition `initial.trim` asked for (the start is its trim); `None` with
+    /// fixed initial controls.
+    pub trim_condition: Option<TrimCondition>,
 }
 
 /// A rate that must be positive and finite, Hz.
@@ -404,6 +407,7 @@ impl Scenario {
             damage_at_start: Vec::new(),
             damage_cases: BTreeMap::new(),
             vibration: None,
+            trim_condition: None,
         }
     }
 
@@ -481,9 +485,10 @@ impl Scenario {
                 .map_err(|e| e.within(&format!("damage_cases.{name}")).in_file(path))?;
             damage_cases.insert(name.clone(), compiled);
         }
-        let (initial_state, controls, initial_component_states) = match &spec.initial.trim {
+        let trim_condition = spec.initial.trim.as_ref().map(|t| trim_condition(t, &n));
+        let (initial_state, controls, initial_component_states) = match &trim_condition {
             None => (n.initial_state, n.controls, Vec::new()),
-            Some(t) => trimmed_start(&model, t, &n)
+            Some(condition) => trimmed_start(&model, condition, &n)
                 .map_err(|e| InputError::new(path, "initial.trim", e.to_string()))?,
         };
         let inputs = build_inputs(&spec.inputs).map_err(|e| e.within("inputs").in_file(path))?;
@@ -559,6 +564,7 @@ impl Scenario {
             damage_at_start,
             damage_cases,
             vibration,
+            trim_condition,
         })
     }
 
@@ -567,22 +573,26 @@ impl Scenario {
     }
 }
 
-/// The trimmed state and controls for `initial.trim`, placed at the scenario's initial
-/// position and heading.
-fn trimmed_start(
-    model: &Model,
-    t: &TrimSpec,
-    n: &ValidatedNumbers,
-) -> Result<(RigidBodyState, BladePitch, Vec<f64>), TrimError> {
-    let condition = TrimCondition {
+/// The steady condition of `initial.trim` at the scenario's initial altitude.
+fn trim_condition(t: &TrimSpec, n: &ValidatedNumbers) -> TrimCondition {
+    TrimCondition {
         airspeed_m_s: t.speed.si(),
         pressure_altitude_m: -n.initial_state.position_ned_m.z,
         temperature: n.temperature,
         climb_rate_m_s: t.climb.map_or(0.0, Velocity::si),
         sideslip_rad: t.sideslip.map_or(0.0, Angle::si),
         turn_rate_rad_s: t.turn_rate.map_or(0.0, AngularVelocity::si),
-    };
-    let point = trim(model, &condition, n.gravity_m_s2)?;
+    }
+}
+
+/// The trimmed state and controls at `condition`, placed at the scenario's initial position
+/// and heading.
+fn trimmed_start(
+    model: &Model,
+    condition: &TrimCondition,
+    n: &ValidatedNumbers,
+) -> Result<(RigidBodyState, BladePitch, Vec<f64>), TrimError> {
+    let point = trim(model, condition, n.gravity_m_s2)?;
     let e = point.state.euler();
     let heading = n.initial_state.euler().yaw_rad;
     let state = RigidBodyState {

@@ -494,25 +494,13 @@ impl<'m> Simulation<'m> {
     /// Damages the aircraft flying now (a `damage` event): a named case or an event's data,
     /// checked when the scenario was loaded.
     fn damage(&mut self, damage: &crate::events::Damage) -> Result<(), RunError> {
-        let failed = |what: &str, e: crate::input::KeyError| RunError::Diverged {
+        let failed = |e: crate::input::KeyError| RunError::Diverged {
             time_s: self.time_s,
-            reason: format!("damage {what}: {}: {}", e.key, e.message),
+            reason: format!("damage: {}: {}", e.key, e.message),
         };
         let current = self.model();
-        let list = match damage {
-            crate::events::Damage::Case(name) => {
-                self.damage_cases.get(name).cloned().ok_or_else(|| {
-                    failed(
-                        "case",
-                        crate::input::KeyError::new(name.clone(), "no such case"),
-                    )
-                })?
-            }
-            crate::events::Damage::Data(data) => vec![
-                crate::damage::compile_event_data(data, current).map_err(|e| failed("data", e))?,
-            ],
-        };
-        let next = crate::damage::damaged_copy(current, &list).map_err(|e| failed("", e))?;
+        let list = damage.blades(self.damage_cases, current).map_err(failed)?;
+        let next = crate::damage::damaged_copy(current, &list).map_err(failed)?;
         self.damaged = Some(Box::new(next));
         Ok(())
     }

@@ -345,3 +345,83 @@ fn tip_loss_rows_are_the_single_runs_vibration() {
         );
     }
 }
+
+/// The default scenario with blade 1's tip lost after the trim (the fraction swept), written
+/// beside the sweep with the aircraft path made absolute.
+fn damaged_scenario(dir: &Path, extra_damage_keys: &str) -> PathBuf {
+    let aircraft =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/aircraft/handbook-sample.toml");
+    let text = std::fs::read_to_string(scenario_path()).unwrap().replace(
+        "aircraft = \"aircraft/handbook-sample.toml\"",
+        &format!("aircraft = {:?}", aircraft.display().to_string()),
+    ) + &format!("\n[[damage]]\nblade = 1\ntip_loss = 0.0\n{extra_damage_keys}");
+    let path = dir.join("damaged.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn the_damaged_trim_is_the_trim_of_the_aircraft_damaged_before_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = damaged_scenario(dir.path(), "");
+    let sweep = dir.path().join("sweep.toml");
+    std::fs::write(
+        &sweep,
+        format!(
+            "scenario = {:?}\n[set]\nduration = \"0.9 s\"\n[[parameters]]\nkey = \"damage[0].tip_loss\"\nname = \"tip_loss\"\nvalues = [0.0, 0.05, 0.1]\n",
+            scenario.display().to_string()
+        ),
+    )
+    .unwrap();
+    let plan = SweepPlan::load(&sweep).unwrap();
+    let out = dir.path().join("out.csv");
+    run_sweep(&plan, &options(out.clone())).unwrap();
+    let table = rows(&out);
+    let header = columns(&plan);
+    let at = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let value = |row: &[String], name: &str| -> f64 { row[at(name)].parse().unwrap() };
+    let mut collectives = Vec::new();
+    for row in &table {
+        assert_eq!(
+            (row[1].as_str(), row[at("damaged_trim")].as_str()),
+            ("ok", "ok")
+        );
+        // The reference: the same damage applied before the trim, loaded on its own.
+        let alone_path = damaged_scenario(dir.path(), "before_trim = true\n");
+        let text = std::fs::read_to_string(&alone_path).unwrap().replace(
+            "tip_loss = 0.0",
+            &format!("tip_loss = {}", row[at("tip_loss")]),
+        );
+        let alone = Scenario::from_text(&alone_path, text, None).unwrap();
+        let attitude = alone.initial_state.euler();
+        let c = alone.controls;
+        for (name, reference) in [
+            ("damaged_trim_collective_deg", c.collective_rad),
+            ("damaged_trim_lon_cyclic_deg", c.lon_cyclic_rad),
+            ("damaged_trim_lat_cyclic_deg", c.lat_cyclic_rad),
+            ("damaged_trim_pedal_deg", c.tail_collective_rad),
+            ("damaged_trim_pitch_deg", attitude.pitch_rad),
+            ("damaged_trim_roll_deg", attitude.roll_rad),
+        ] {
+            // The CSV carries 6 decimals.
+            assert!(
+                (value(row, name) - reference.to_degrees()).abs() < 1e-6,
+                "{name}: {row:?}"
+            );
+        }
+        collectives.push(value(row, "damaged_trim_collective_deg"));
+        if row[at("tip_loss")] == "0.0" {
+            assert_eq!(
+                row[at("damaged_trim_collective_deg")],
+                row[at("trim_collective_deg")]
+            );
+        }
+        assert_eq!(row[at("controllable")], "true");
+    }
+    // Physics: a shorter blade lifts less, so the rotor needs more collective for the same
+    // thrust (momentum and blade-element theory: T grows with θ₀ and with the blade's span).
+    assert!(
+        collectives.windows(2).all(|w| w[1] > w[0]),
+        "{collectives:?}"
+    );
+}

@@ -35,6 +35,25 @@ pub enum Damage {
     Data(toml::Value),
 }
 
+impl Damage {
+    /// The blade damage this stands for on the aircraft `current` (the one flying when it
+    /// acts): the named case of `cases`, or the data compiled against `current`. Keys of an
+    /// error are the case name, or relative to the data table.
+    pub fn blades(
+        &self,
+        cases: &std::collections::BTreeMap<String, Vec<crate::damage::BladeDamage>>,
+        current: &crate::aircraft::Model,
+    ) -> Result<Vec<crate::damage::BladeDamage>, crate::input::KeyError> {
+        match self {
+            Damage::Case(name) => cases
+                .get(name)
+                .cloned()
+                .ok_or_else(|| crate::input::KeyError::new(name.clone(), "no such damage case")),
+            Damage::Data(data) => Ok(vec![crate::damage::compile_event_data(data, current)?]),
+        }
+    }
+}
+
 /// One action of an event.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Action {

@@ -1,10 +1,16 @@
 //! One sweep case: build its scenario, fly it, summarize it as a CSV row.
 
 use super::plan::{Case, SweepPlan};
+use crate::aircraft::Model;
+use crate::component::BladePitch;
+use crate::damage::damaged_copy;
+use crate::dynamics::EulerAngles;
 use crate::events::Action;
+use crate::input::KeyError;
 use crate::inputs::Actuators;
 use crate::scenario::Scenario;
 use crate::sim::{self, StepRecord};
+use crate::trim::trim;
 use crate::vibration::{AnalysisWindow, Axis, HARMONICS, VibrationRecorder};
 use std::collections::HashSet;
 use std::path::Path;
@@ -24,6 +30,13 @@ pub fn metric_columns() -> Vec<String> {
         "peak_p_deg_s",
         "peak_q_deg_s",
         "peak_r_deg_s",
+        "damaged_trim",
+        "damaged_trim_collective_deg",
+        "damaged_trim_lon_cyclic_deg",
+        "damaged_trim_lat_cyclic_deg",
+        "damaged_trim_pedal_deg",
+        "damaged_trim_pitch_deg",
+        "damaged_trim_roll_deg",
         "controllable",
     ]
     .iter()
@@ -123,6 +136,59 @@ impl Excursions {
     }
 }
 
+/// A trim's controls θ₀, B₁, A₁, θ₀TR and attitude θ, φ (rad), in the CSV's column order.
+fn trim_values(c: &BladePitch, e: EulerAngles) -> [f64; 6] {
+    [
+        c.collective_rad,
+        c.lon_cyclic_rad,
+        c.lat_cyclic_rad,
+        c.tail_collective_rad,
+        e.pitch_rad,
+        e.roll_rad,
+    ]
+}
+
+/// The aircraft as the case's damage leaves it, the one the pilot must then fly: the damage
+/// at the start, else that of the first damage event to be listed (damage before the trim is
+/// in the scenario's model already); `None` when nothing damages it after the trim.
+fn damaged_aircraft(scenario: &Scenario) -> Option<Result<Model, KeyError>> {
+    if !scenario.damage_at_start.is_empty() {
+        return Some(damaged_copy(&scenario.model, &scenario.damage_at_start));
+    }
+    let damage = scenario.events.events().iter().find_map(|e| {
+        e.actions.iter().find_map(|a| match a {
+            Action::Damage(d) => Some(d),
+            _ => None,
+        })
+    })?;
+    Some(
+        damage
+            .blades(&scenario.damage_cases, &scenario.model)
+            .and_then(|list| damaged_copy(&scenario.model, &list)),
+    )
+}
+
+/// The trim of the damaged aircraft at the case's trim condition: controls θ₀, B₁, A₁, θ₀TR
+/// and attitude θ, φ (rad), the scenario's own trim when nothing damages the aircraft after
+/// it. `Ok(None)` for a case started from fixed controls (no condition to re-trim at);
+/// `Err` with the reason when the damaged aircraft cannot be trimmed within its control
+/// travel (the trim's bounds are the travel, [`crate::trim`]).
+fn damaged_trim(scenario: &Scenario) -> Result<Option<[f64; 6]>, String> {
+    let Some(condition) = scenario.trim_condition else {
+        return Ok(None);
+    };
+    match damaged_aircraft(scenario) {
+        None => Ok(Some(trim_values(
+            &scenario.controls,
+            scenario.initial_state.euler(),
+        ))),
+        Some(Err(e)) => Err(format!("damage: {}: {}", e.key, e.message)),
+        Some(Ok(model)) => trim(&model, &condition, scenario.gravity_m_s2)
+            .map(|p| Some(trim_values(&p.controls, p.state.euler())))
+            .map_err(|e| e.to_string()),
+    }
+}
+
 fn number(x: f64) -> String {
     format!("{x:.6}")
 }
@@ -170,21 +236,24 @@ pub fn run_case(plan: &SweepPlan, case: &Case, log_dir: Option<&Path>) -> CaseRo
     if let Err((stats, e)) = outcome {
         return failed(format!("{e} (after {:.3} s)", stats.simulated_s));
     }
-    let c = &scenario.controls;
-    let attitude = scenario.initial_state.euler();
-    let mut metrics: Vec<String> = [
-        c.collective_rad,
-        c.lon_cyclic_rad,
-        c.lat_cyclic_rad,
-        c.tail_collective_rad,
-        attitude.pitch_rad,
-        attitude.roll_rad,
-    ]
-    .iter()
-    .chain(excursions.peak.iter())
-    .map(|x| number(x.to_degrees()))
-    .collect();
-    metrics.push((!excursions.saturated).to_string());
+    let mut metrics: Vec<String> = trim_values(&scenario.controls, scenario.initial_state.euler())
+        .iter()
+        .chain(excursions.peak.iter())
+        .map(|x| number(x.to_degrees()))
+        .collect();
+    // Controllable: the damaged aircraft still trims at the case's condition within its
+    // control travel, and no control reached its travel during the run.
+    let retrim = damaged_trim(&scenario);
+    metrics.push(match &retrim {
+        Ok(Some(_)) => "ok".into(),
+        Ok(None) => "none".into(),
+        Err(why) => format!("failed: {}", why.replace(['\n', '\r'], " ")),
+    });
+    match &retrim {
+        Ok(Some(x)) => metrics.extend(x.iter().map(|x| number(x.to_degrees()))),
+        _ => metrics.resize(metrics.len() + 6, String::new()),
+    }
+    metrics.push((retrim.is_ok() && !excursions.saturated).to_string());
     if scenario.vibration.is_some() {
         // The last whole revolutions of the run, after the damage transients.
         match vibration.table(AnalysisWindow::default()) {
