@@ -5,7 +5,7 @@ use helidyn::component::BladePitch;
 use helidyn::input::parse_toml;
 use helidyn::inputs::{
     ActuatorLimits, ActuatorSpec, Actuators, Channel, ChannelLimits, ControlInput, InputSchedule,
-    InputSpec, Shape, TablePoint, build_inputs, exp_sweep_c2,
+    InputSpec, Multistep, Shape, SweepLaw, TablePoint, build_inputs, exp_sweep_c2,
 };
 use serde::Deserialize;
 use std::f64::consts::TAU;
@@ -153,7 +153,8 @@ fn simpson_phase(f: impl Fn(f64) -> f64, tau: f64) -> f64 {
 #[test]
 fn linear_sweep_phase_and_frequency_match_their_definition() {
     let (f0, f1, t_rec, a, start) = (0.2, 3.0, 40.0, 0.5 * DEG, 2.0);
-    let shape = Shape::LinearSweep {
+    let shape = Shape::Sweep {
+        law: SweepLaw::Linear,
         amplitude_rad: a,
         start_s: start,
         f_start_hz: f0,
@@ -182,7 +183,8 @@ fn linear_sweep_phase_and_frequency_match_their_definition() {
 #[test]
 fn exponential_sweep_follows_tischler_remple() {
     let (f0, f1, t_rec, a) = (0.1, 2.0, 60.0, 1.0 * DEG);
-    let shape = Shape::ExponentialSweep {
+    let shape = Shape::Sweep {
+        law: SweepLaw::Exponential,
         amplitude_rad: a,
         start_s: 0.0,
         f_start_hz: f0,
@@ -281,7 +283,8 @@ points = [["0 s", "0 deg"], ["1 s", "2 deg"], ["3 s", "-2 deg"]]"#,
 fn delayed_inputs_start_at_the_firing_time() {
     let input = ControlInput {
         channel: Channel::LatCyclic,
-        shape: Shape::Pulse {
+        shape: Shape::Multistep {
+            pattern: Multistep::Pulse,
             amplitude_rad: DEG,
             start_s: 0.0,
             width_s: 1.0,

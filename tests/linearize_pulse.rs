@@ -20,7 +20,7 @@ use linearize_support::perturbation;
 
 use helidyn::aircraft::Model;
 use helidyn::dynamics::{IntegratorKind, STANDARD_GRAVITY_M_S2 as G};
-use helidyn::inputs::{Channel, ControlInput, InputSchedule, Shape};
+use helidyn::inputs::{Channel, ControlInput, InputSchedule, Multistep, Shape};
 use helidyn::linearize::{LinearSystem, StepSizes, linearize};
 use helidyn::scenario::Scenario;
 use helidyn::sim::Simulation;
@@ -44,7 +44,8 @@ fn model() -> Model {
 fn pulse(amplitude_rad: f64) -> InputSchedule {
     InputSchedule::new(vec![ControlInput {
         channel: Channel::LonCyclic,
-        shape: Shape::Pulse {
+        shape: Shape::Multistep {
+            pattern: Multistep::Pulse,
             amplitude_rad,
             start_s: 0.0,
             width_s: WIDTH_S,

@@ -11,7 +11,7 @@ use helidyn::aircraft::Model;
 use helidyn::atmosphere::{TemperatureSpec, isa};
 use helidyn::component::{BladePitch, Component, ComponentInput, ConstantLoad, Wrench};
 use helidyn::dynamics::{IntegratorKind, MassProperties};
-use helidyn::inputs::{Channel, ControlInput, InputSchedule, Shape};
+use helidyn::inputs::{Channel, ControlInput, InputSchedule, Multistep, Shape};
 use helidyn::linearize::{
     HandbookLongitudinal, LinearSystem, LinearizationReport, LinearizeError, StepSizes, linearize,
     trim_and_linearize,
@@ -444,7 +444,8 @@ fn nonlinear_pulse(
     // The pulse is a scripted input on top of the trim, as a scenario's [[inputs]] would give.
     let pulse = ControlInput {
         channel: Channel::LonCyclic,
-        shape: Shape::Pulse {
+        shape: Shape::Multistep {
+            pattern: Multistep::Pulse,
             amplitude_rad: pulse_rad,
             start_s: 0.0,
             width_s,

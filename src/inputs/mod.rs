@@ -24,7 +24,7 @@ mod spec;
 pub use actuator::{
     ActuatorLimits, ActuatorSpec, Actuators, ChannelLimits, ChannelLimitsSpec, Saturation,
 };
-pub use shape::{EXP_SWEEP_C1, Shape, TablePoint, exp_sweep_c2};
+pub use shape::{EXP_SWEEP_C1, Multistep, Shape, SweepLaw, TablePoint, exp_sweep_c2};
 pub use spec::{InputSpec, build_inputs};
 
 use crate::component::BladePitch;

@@ -27,26 +27,70 @@ pub struct TablePoint {
     pub value_rad: f64,
 }
 
+/// The step pattern of a [`Shape::Multistep`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Multistep {
+    /// One step of one width.
+    Pulse,
+    /// +A for w, then −A for w (total 2w).
+    Doublet,
+    /// +A, −A, +A, −A for 3, 2, 1 and 1 widths (total 7, net area A·w: the DLR multistep;
+    /// Klein & Morelli, *Aircraft System Identification*, AIAA 2006, ch. 9).
+    ThreeTwoOneOne,
+}
+
+impl Multistep {
+    /// The steps' lengths in widths, alternating in sign from +.
+    pub fn units(self) -> &'static [u32] {
+        match self {
+            Multistep::Pulse => &[1],
+            Multistep::Doublet => &[1, 1],
+            Multistep::ThreeTwoOneOne => &[3, 2, 1, 1],
+        }
+    }
+}
+
+/// The frequency law of a [`Shape::Sweep`] over τ ∈ [0, T).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SweepLaw {
+    /// f(τ) = f₀ + (f₁ − f₀) τ/T, so φ(τ) = 2π [f₀ τ + (f₁ − f₀) τ²/(2T)].
+    Linear,
+    /// Tischler & Remple's exponential rise (ch. 5): ω(τ) = ω₀ + K(τ)(ω₁ − ω₀),
+    /// K(τ) = C₂ (e^{C₁ τ/T} − 1), C₁ = 4, C₂ = 1/(e^{C₁} − 1);
+    /// φ(τ) = ∫₀^τ ω = ω₀ τ + (ω₁ − ω₀) C₂ [T/C₁ (e^{C₁ τ/T} − 1) − τ]. The sweep spends most
+    /// of its time at low frequency, where the rotorcraft's slow modes need the longest
+    /// records.
+    Exponential,
+}
+
+impl SweepLaw {
+    /// φ(τ), rad.
+    pub fn phase_rad(self, tau_s: f64, f0_hz: f64, f1_hz: f64, duration_s: f64) -> f64 {
+        match self {
+            SweepLaw::Linear => linear_sweep_phase(tau_s, f0_hz, f1_hz, duration_s),
+            SweepLaw::Exponential => exponential_sweep_phase(tau_s, f0_hz, f1_hz, duration_s),
+        }
+    }
+
+    /// f(τ) = dφ/dτ / 2π, Hz.
+    pub fn frequency_hz(self, tau_s: f64, f0_hz: f64, f1_hz: f64, duration_s: f64) -> f64 {
+        let k = match self {
+            SweepLaw::Linear => tau_s / duration_s,
+            SweepLaw::Exponential => exp_sweep_c2() * (EXP_SWEEP_C1 * tau_s / duration_s).exp_m1(),
+        };
+        f0_hz + k * (f1_hz - f0_hz)
+    }
+}
+
 /// The waveform of one input. Amplitudes are blade-pitch angles, rad.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Shape {
     /// A for t ≥ t₀.
     Step { amplitude_rad: f64, start_s: f64 },
-    /// A for t₀ ≤ t < t₀ + w.
-    Pulse {
-        amplitude_rad: f64,
-        start_s: f64,
-        width_s: f64,
-    },
-    /// +A for w, then −A for w (total 2w): each half is `width_s` long.
-    Doublet {
-        amplitude_rad: f64,
-        start_s: f64,
-        width_s: f64,
-    },
-    /// +A, −A, +A, −A for 3, 2, 1 and 1 units of `width_s` (total 7 units, net area A·w: the
-    /// DLR multistep; Klein & Morelli, *Aircraft System Identification*, AIAA 2006, ch. 9).
-    ThreeTwoOneOne {
+    /// Alternating +A, −A steps of `pattern`'s lengths in units of `width_s`, starting
+    /// positive, zero after: a pulse (A for t₀ ≤ t < t₀ + w), a doublet, a 3211.
+    Multistep {
+        pattern: Multistep,
         amplitude_rad: f64,
         start_s: f64,
         width_s: f64,
@@ -65,21 +109,10 @@ pub enum Shape {
         phase_rad: f64,
         duration_s: f64,
     },
-    /// A sin φ(τ), τ = t − t₀ ∈ [0, T), with the instantaneous frequency rising linearly,
-    /// f(τ) = f₀ + (f₁ − f₀) τ/T, so φ(τ) = 2π [f₀ τ + (f₁ − f₀) τ²/(2T)].
-    LinearSweep {
-        amplitude_rad: f64,
-        start_s: f64,
-        f_start_hz: f64,
-        f_end_hz: f64,
-        duration_s: f64,
-    },
-    /// A sin φ(τ), τ ∈ [0, T), with Tischler & Remple's exponential frequency rise (ch. 5):
-    /// ω(τ) = ω₀ + K(τ)(ω₁ − ω₀), K(τ) = C₂ (e^{C₁ τ/T} − 1), C₁ = 4, C₂ = 1/(e^{C₁} − 1);
-    /// φ(τ) = ∫₀^τ ω = ω₀ τ + (ω₁ − ω₀) C₂ [T/C₁ (e^{C₁ τ/T} − 1) − τ].
-    /// The sweep spends most of its time at low frequency, where the rotorcraft's slow modes
-    /// need the longest records.
-    ExponentialSweep {
+    /// A sin φ(τ), τ = t − t₀ ∈ [0, T), the instantaneous frequency rising from f₀ to f₁
+    /// by `law`.
+    Sweep {
+        law: SweepLaw,
         amplitude_rad: f64,
         start_s: f64,
         f_start_hz: f64,
@@ -109,13 +142,10 @@ impl Shape {
     pub fn start_s(&self) -> f64 {
         match *self {
             Shape::Step { start_s, .. }
-            | Shape::Pulse { start_s, .. }
-            | Shape::Doublet { start_s, .. }
-            | Shape::ThreeTwoOneOne { start_s, .. }
+            | Shape::Multistep { start_s, .. }
             | Shape::Ramp { start_s, .. }
             | Shape::Sinusoid { start_s, .. }
-            | Shape::LinearSweep { start_s, .. }
-            | Shape::ExponentialSweep { start_s, .. }
+            | Shape::Sweep { start_s, .. }
             | Shape::Table { start_s, .. } => start_s,
         }
     }
@@ -125,13 +155,10 @@ impl Shape {
         let mut shape = self.clone();
         match &mut shape {
             Shape::Step { start_s, .. }
-            | Shape::Pulse { start_s, .. }
-            | Shape::Doublet { start_s, .. }
-            | Shape::ThreeTwoOneOne { start_s, .. }
+            | Shape::Multistep { start_s, .. }
             | Shape::Ramp { start_s, .. }
             | Shape::Sinusoid { start_s, .. }
-            | Shape::LinearSweep { start_s, .. }
-            | Shape::ExponentialSweep { start_s, .. }
+            | Shape::Sweep { start_s, .. }
             | Shape::Table { start_s, .. } => *start_s += delay_s,
         }
         shape
@@ -150,27 +177,12 @@ impl Shape {
                     0.0
                 }
             }
-            Shape::Pulse {
+            Shape::Multistep {
+                pattern,
                 amplitude_rad,
                 start_s,
                 width_s,
-            } => {
-                if within(t_s, start_s, start_s + width_s) {
-                    amplitude_rad
-                } else {
-                    0.0
-                }
-            }
-            Shape::Doublet {
-                amplitude_rad,
-                start_s,
-                width_s,
-            } => multistep(t_s, start_s, width_s, amplitude_rad, &[1, 1]),
-            Shape::ThreeTwoOneOne {
-                amplitude_rad,
-                start_s,
-                width_s,
-            } => multistep(t_s, start_s, width_s, amplitude_rad, &[3, 2, 1, 1]),
+            } => multistep(t_s, start_s, width_s, amplitude_rad, pattern.units()),
             Shape::Ramp {
                 amplitude_rad,
                 start_s,
@@ -197,7 +209,8 @@ impl Shape {
                     0.0
                 }
             }
-            Shape::LinearSweep {
+            Shape::Sweep {
+                law,
                 amplitude_rad,
                 start_s,
                 f_start_hz,
@@ -206,22 +219,7 @@ impl Shape {
             } => {
                 if within(t_s, start_s, start_s + duration_s) {
                     let tau = (t_s - start_s).max(0.0);
-                    amplitude_rad * linear_sweep_phase(tau, f_start_hz, f_end_hz, duration_s).sin()
-                } else {
-                    0.0
-                }
-            }
-            Shape::ExponentialSweep {
-                amplitude_rad,
-                start_s,
-                f_start_hz,
-                f_end_hz,
-                duration_s,
-            } => {
-                if within(t_s, start_s, start_s + duration_s) {
-                    let tau = (t_s - start_s).max(0.0);
-                    amplitude_rad
-                        * exponential_sweep_phase(tau, f_start_hz, f_end_hz, duration_s).sin()
+                    amplitude_rad * law.phase_rad(tau, f_start_hz, f_end_hz, duration_s).sin()
                 } else {
                     0.0
                 }
@@ -243,25 +241,15 @@ impl Shape {
                 duration_s,
                 ..
             } => within(t_s, start_s, start_s + duration_s).then_some(frequency_hz),
-            Shape::LinearSweep {
+            Shape::Sweep {
+                law,
                 start_s,
                 f_start_hz,
                 f_end_hz,
                 duration_s,
                 ..
             } => within(t_s, start_s, start_s + duration_s).then(|| {
-                f_start_hz + (f_end_hz - f_start_hz) * (t_s - start_s).max(0.0) / duration_s
-            }),
-            Shape::ExponentialSweep {
-                start_s,
-                f_start_hz,
-                f_end_hz,
-                duration_s,
-                ..
-            } => within(t_s, start_s, start_s + duration_s).then(|| {
-                let tau = (t_s - start_s).max(0.0);
-                let k = exp_sweep_c2() * ((EXP_SWEEP_C1 * tau / duration_s).exp() - 1.0);
-                f_start_hz + k * (f_end_hz - f_start_hz)
+                law.frequency_hz((t_s - start_s).max(0.0), f_start_hz, f_end_hz, duration_s)
             }),
             _ => None,
         }
@@ -284,12 +272,12 @@ fn multistep(t_s: f64, start_s: f64, width_s: f64, amplitude_rad: f64, units: &[
 }
 
 /// φ(τ) = 2π [f₀ τ + (f₁ − f₀) τ²/(2T)], rad.
-pub(crate) fn linear_sweep_phase(tau: f64, f0: f64, f1: f64, duration: f64) -> f64 {
+fn linear_sweep_phase(tau: f64, f0: f64, f1: f64, duration: f64) -> f64 {
     TAU * (f0 * tau + (f1 - f0) * tau * tau / (2.0 * duration))
 }
 
 /// φ(τ) = ω₀ τ + (ω₁ − ω₀) C₂ [T/C₁ (e^{C₁ τ/T} − 1) − τ], rad.
-pub(crate) fn exponential_sweep_phase(tau: f64, f0: f64, f1: f64, duration: f64) -> f64 {
+fn exponential_sweep_phase(tau: f64, f0: f64, f1: f64, duration: f64) -> f64 {
     let (w0, w1) = (TAU * f0, TAU * f1);
     let growth = (EXP_SWEEP_C1 * tau / duration).exp_m1();
     w0 * tau + (w1 - w0) * exp_sweep_c2() * (duration / EXP_SWEEP_C1 * growth - tau)

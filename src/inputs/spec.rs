@@ -29,7 +29,7 @@
 //! `linear_sweep`, `exponential_sweep` (amplitude, f_start, f_end, start, duration);
 //! `table` (points, start). See [`super::Shape`] for the definitions.
 
-use super::{Channel, ControlInput, InputSchedule, Shape, TablePoint};
+use super::{Channel, ControlInput, InputSchedule, Multistep, Shape, SweepLaw, TablePoint};
 use crate::input::KeyError;
 use crate::units::{Angle, Frequency, Time};
 use serde::Deserialize;
@@ -139,6 +139,38 @@ fn sweep_band(f_start: Frequency, f_end: Frequency) -> Result<(f64, f64), KeyErr
     Ok((f0, f1))
 }
 
+fn multistep(
+    pattern: Multistep,
+    amplitude: Angle,
+    start: Option<Time>,
+    width: Time,
+) -> Result<Shape, KeyError> {
+    Ok(Shape::Multistep {
+        pattern,
+        amplitude_rad: amplitude.si(),
+        start_s: start_time(start)?,
+        width_s: positive(width.si(), "width")?,
+    })
+}
+
+fn sweep(
+    law: SweepLaw,
+    amplitude: Angle,
+    (f_start, f_end): (Frequency, Frequency),
+    start: Option<Time>,
+    duration: Time,
+) -> Result<Shape, KeyError> {
+    let (f_start_hz, f_end_hz) = sweep_band(f_start, f_end)?;
+    Ok(Shape::Sweep {
+        law,
+        amplitude_rad: amplitude.si(),
+        start_s: start_time(start)?,
+        f_start_hz,
+        f_end_hz,
+        duration_s: positive(duration.si(), "duration")?,
+    })
+}
+
 impl InputSpec {
     pub fn channel_name(&self) -> &str {
         match self {
@@ -169,31 +201,19 @@ impl InputSpec {
                 start,
                 width,
                 ..
-            } => Shape::Pulse {
-                amplitude_rad: amplitude.si(),
-                start_s: start_time(*start)?,
-                width_s: positive(width.si(), "width")?,
-            },
+            } => multistep(Multistep::Pulse, *amplitude, *start, *width)?,
             InputSpec::Doublet {
                 amplitude,
                 start,
                 width,
                 ..
-            } => Shape::Doublet {
-                amplitude_rad: amplitude.si(),
-                start_s: start_time(*start)?,
-                width_s: positive(width.si(), "width")?,
-            },
+            } => multistep(Multistep::Doublet, *amplitude, *start, *width)?,
             InputSpec::ThreeTwoOneOne {
                 amplitude,
                 start,
                 width,
                 ..
-            } => Shape::ThreeTwoOneOne {
-                amplitude_rad: amplitude.si(),
-                start_s: start_time(*start)?,
-                width_s: positive(width.si(), "width")?,
-            },
+            } => multistep(Multistep::ThreeTwoOneOne, *amplitude, *start, *width)?,
             InputSpec::Ramp {
                 amplitude,
                 start,
@@ -237,16 +257,13 @@ impl InputSpec {
                 start,
                 duration,
                 ..
-            } => {
-                let (f_start_hz, f_end_hz) = sweep_band(*f_start, *f_end)?;
-                Shape::LinearSweep {
-                    amplitude_rad: amplitude.si(),
-                    start_s: start_time(*start)?,
-                    f_start_hz,
-                    f_end_hz,
-                    duration_s: positive(duration.si(), "duration")?,
-                }
-            }
+            } => sweep(
+                SweepLaw::Linear,
+                *amplitude,
+                (*f_start, *f_end),
+                *start,
+                *duration,
+            )?,
             InputSpec::ExponentialSweep {
                 amplitude,
                 f_start,
@@ -254,16 +271,13 @@ impl InputSpec {
                 start,
                 duration,
                 ..
-            } => {
-                let (f_start_hz, f_end_hz) = sweep_band(*f_start, *f_end)?;
-                Shape::ExponentialSweep {
-                    amplitude_rad: amplitude.si(),
-                    start_s: start_time(*start)?,
-                    f_start_hz,
-                    f_end_hz,
-                    duration_s: positive(duration.si(), "duration")?,
-                }
-            }
+            } => sweep(
+                SweepLaw::Exponential,
+                *amplitude,
+                (*f_start, *f_end),
+                *start,
+                *duration,
+            )?,
             InputSpec::Table { start, points, .. } => {
                 if points.is_empty() {
                     return Err(KeyError::new("points", "needs at least one point"));
