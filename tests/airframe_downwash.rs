@@ -72,7 +72,8 @@ fn hover_limit_is_finite_and_continuous() {
         inflow_ratio: -0.06,
         advance_ratio: 0.0,
         disc_angle_of_attack_rad: 0.0,
-        induced_velocity_m_s: 13.0,
+        // v_i = −λΩR at rest (the `RotorWake` field definitions): 0.06 × 218.
+        induced_velocity_m_s: 13.08,
         tip_speed_m_s: 218.0,
     };
     assert_close(

@@ -23,6 +23,7 @@ fn handbook_fuselage(point: &str, k: f64) -> Fuselage {
         name = "fuselage"
         reference_point = {point}
         downwash = {{ factor = {k} }}
+        vertical_drag_area = "43.4 ft^2"
         [coefficients]
         planform_area = "144.5 ft^2"
         frontal_area = "48 ft^2"
@@ -111,6 +112,7 @@ fn handbook_step_c_at_zero_alpha_and_interpolation() {
         name = "fuselage"
         reference_point = [0, 0, 0]
         downwash = { factor = 0 }
+        vertical_drag_area = "43.4 ft^2"
         [coefficients]
         planform_area = "144.5 ft^2"
         frontal_area = "48 ft^2"
@@ -189,6 +191,7 @@ fn bo105() -> Fuselage {
         name = "fuselage"
         reference_point = [0, 0, 0]
         downwash = { factor = 1.0 }
+        vertical_drag_area = "2.25 m^2"
         [polynomials]
         reference_speed = "30.48 m/s"
         reference_density = "1.225 kg/m^3"
@@ -319,4 +322,106 @@ fn zero_airspeed_and_hover() {
         -std::f64::consts::FRAC_PI_2,
         1e-12,
     );
+}
+
+/// The BO-105 fuselage moving through still air with body velocity `velocity_m_s` at sea
+/// level: force and moment about the c.g.
+fn bo105_at_velocity(velocity_m_s: Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    let mut state = flying(0.0, 0.0, 0.0);
+    state.velocity_body_m_s = velocity_m_s;
+    let air = air(1.225);
+    let w = bo105().evaluate(&input(&state, &air, None)).wrench;
+    (w.force_n, w.moment_nm)
+}
+
+/// In a purely vertical stream (the fuselage rising at 10 m/s through still air is the same
+/// relative wind as hovering in a 10 m/s wake) the fuselage is the vertical-flow model alone:
+/// D_v = ½ρ|V|² f_v along the wind (Leishman, *Principles of Helicopter Aerodynamics*, 2006,
+/// eq. 6.29), i.e. F = −½ρ f_v |V| V with V the velocity through the air, and no moment.
+/// Differentiating that closed form at V = (0, 0, w): ∂F_x/∂u = ∂F_y/∂v = −½ρ f_v |w|,
+/// ∂F_z/∂w = −ρ f_v |w|, all cross terms and moment derivatives 0. Central differences of
+/// the model with steps of 10⁻², 10⁻³ and 10⁻⁴ m/s must give them: the truncation error of
+/// the closed form is (h/|w|)² ≤ 10⁻⁶ relative, so the tolerance is 10⁻⁵ of ½ρ f_v |w|. Before
+/// the vertical-flow model the data were read at β_s = atan2(v, u), which swings through
+/// ±90° for any step, and these derivatives grew as 1/h (the spurious hover yaw root of
+/// issue #5).
+#[test]
+fn vertical_flow_is_smooth_in_the_in_plane_velocity() {
+    let (rho, f_v, w): (f64, f64, f64) = (1.225, 2.25, -10.0);
+    let scale = 0.5 * rho * f_v * w.abs();
+    let pole = Vector3::new(0.0, 0.0, w);
+    let (f0, m0) = bo105_at_velocity(pole);
+    assert_close("download at the pole [N]", f0.z, 0.5 * rho * f_v * w * w, 1e-9);
+    assert_close("no axial force [N]", f0.x, 0.0, 1e-9);
+    assert_close("no side force [N]", f0.y, 0.0, 1e-9);
+    assert!(m0.norm() < 1e-9, "moment in vertical flow: {m0:?}");
+    // Expected ∂F/∂(u, v, w) columns.
+    let expected = [
+        Vector3::new(-scale, 0.0, 0.0),
+        Vector3::new(0.0, -scale, 0.0),
+        Vector3::new(0.0, 0.0, -2.0 * scale),
+    ];
+    for h in [1e-2, 1e-3, 1e-4] {
+        for (axis, want) in expected.iter().enumerate() {
+            let mut dv = Vector3::zeros();
+            dv[axis] = h;
+            let (fp, mp) = bo105_at_velocity(pole + dv);
+            let (fm, mm) = bo105_at_velocity(pole - dv);
+            let df = (fp - fm) / (2.0 * h);
+            let dm = (mp - mm) / (2.0 * h);
+            for k in 0..3 {
+                assert_close(
+                    &format!("∂F_{k}/∂v_{axis} at step {h}"),
+                    df[k],
+                    want[k],
+                    1e-5 * scale,
+                );
+                assert_close(&format!("∂M_{k}/∂v_{axis} at step {h}"), dm[k], 0.0, 1e-5 * scale);
+            }
+        }
+    }
+}
+
+/// Between the data (|α| ≤ 45°) and the vertical-flow model (|α| ≥ 75°) the blend is C¹.
+/// The load scale is q f_v (551 N at 20 m/s). Continuity: along a sweep of α at 20 m/s,
+/// neighbouring values 0.01° apart differ by less than 10⁻² of the scale; the largest slope,
+/// (difference of the two models ≈ 900 N) × (smoothstep slope 1.5/30° = 2.9 /rad), moves them by
+/// 0.5 N per step, while a step in the blend weight would jump by hundreds of N. First
+/// derivative: the forward and backward differences with h = 10⁻⁵ rad differ by h·F'' (about
+/// 0.2 N/rad, F'' ≤ 900 N × 6/(30°)² = 2·10⁴ N/rad²), so they must agree to 10⁻² of the scale
+/// per radian, where a kink would leave them apart by the whole jump of slope (~10³ N/rad).
+/// Moments enter divided by the data's reference length 8.56 m.
+#[test]
+fn blend_to_vertical_flow_is_continuous() {
+    let speed = 20.0;
+    let scale = 0.5 * 1.225 * speed * speed * 2.25;
+    let at = |alpha: f64| {
+        let state = flying(speed, alpha, 0.05);
+        let air = air(1.225);
+        let w = bo105().evaluate(&input(&state, &air, None)).wrench;
+        [w.force_n, w.moment_nm / 8.56]
+    };
+    let mut previous = at(-80.0 * DEG);
+    let mut a = -80.0 * DEG;
+    while a < -30.0 * DEG {
+        a += 0.01 * DEG;
+        let now = at(a);
+        for (p, n) in previous.iter().zip(now.iter()) {
+            assert!((p - n).norm() < 1e-2 * scale, "jump at α = {:.2}°", a / DEG);
+        }
+        previous = now;
+    }
+    let h = 1e-5;
+    for alpha in [-45.0, -50.0, -60.0, -70.0, -75.0].map(|d| d * DEG) {
+        let (c, p, m) = (at(alpha), at(alpha + h), at(alpha - h));
+        for k in 0..2 {
+            let forward = (p[k] - c[k]) / h;
+            let backward = (c[k] - m[k]) / h;
+            assert!(
+                (forward - backward).norm() < 1e-2 * scale,
+                "slope at α = {:.0}°: {forward:?} against {backward:?}",
+                alpha / DEG
+            );
+        }
+    }
 }

@@ -25,6 +25,7 @@ const FUSELAGE_TABLES: &str = r#"
 name = "fuselage"
 reference_point = [0.0, 0.0, 0.0]
 downwash = { factor = 1.0 }
+vertical_drag_area = "43.4 ft^2"
 [coefficients]
 planform_area = "144.5 ft^2"
 frontal_area = "48 ft^2"
@@ -44,6 +45,7 @@ const FUSELAGE_POLYNOMIALS: &str = r#"
 name = "fuselage"
 reference_point = [0.0, 0.0, 0.0]
 downwash = { wake_skew = [0.0, 1.0], factor_vs_wake_skew = [1.5, 1.0] }
+vertical_drag_area = 2.25
 [polynomials]
 reference_speed = "100 ft/s"
 reference_density = 1.225

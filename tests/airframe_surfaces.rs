@@ -271,3 +271,67 @@ fn pitch_rate_is_damped_by_the_tail() {
         0.005 * m_small.abs(),
     );
 }
+
+/// The BO-105 tailplane (bo105.toml: S 0.803 m², i 0.0698 rad, C_N,90 1.2, C_D0 0.01) moving
+/// with body velocity `velocity_m_s` through still sea-level air: body-axis force.
+fn bo105_tail_force(velocity_m_s: Vector3<f64>) -> Vector3<f64> {
+    let tail = from_toml::<LiftingSurfaceSpec>(
+        r#"
+        name = "tailplane"
+        orientation = "horizontal"
+        position = ["-4.56 m", 0, 0]
+        area = "0.803 m^2"
+        incidence = "0.0698 rad"
+        lift_slope = "3.262 /rad"
+        aspect_ratio = 2.85
+        zero_lift_drag_coefficient = 0.01
+        span_efficiency = 0.9
+        lift_coefficient_max = 1.0
+        stall_transition = "5 deg"
+        flat_plate_normal_force_coefficient = 1.2
+        downwash = { factor = 1.0 }
+        "#,
+    )
+    .build()
+    .unwrap();
+    let mut state = flying(0.0, 0.0, 0.0);
+    state.velocity_body_m_s = velocity_m_s;
+    let air = air(1.225);
+    tail.evaluate(&input(&state, &air, None)).wrench.force_n
+}
+
+/// A tail with incidence in a purely vertical stream (rising at 10 m/s through still air, the
+/// relative wind of a hover wake). Its plate, turned nose up by i, meets the stream at
+/// 90° − i, so the flat plate's normal force C_N,90 sin(90° − i) q S acts along the plate
+/// normal (sin i, 0, cos i) and C_D0 q S along the stream: F = qS (C_N,90 cos i sin i, 0,
+/// C_N,90 cos² i + C_D0) (the lift-curve module's flat plate, resolved by hand; 10⁻⁹
+/// relative). Then the force must be smooth in the in-plane velocity: central differences
+/// by u and v with steps 10⁻², 10⁻³, 10⁻⁴ m/s agree to 10⁻⁵ of qS per m/s (their
+/// truncation error is (h/10)² of qS/|V|). Reading the coefficients at α_s + i with α_s the
+/// elevation angle, as before issue #5's fix, gave a lift C_N sin(α_s+i)cos(α_s+i) qS along
+/// a direction that turns with β_s = atan2(v, u), and these differences grew as 1/h.
+#[test]
+fn vertical_flow_is_smooth_with_incidence() {
+    let (i, q_s) = (0.0698_f64, 0.5 * 1.225 * 100.0 * 0.803);
+    let pole = Vector3::new(0.0, 0.0, -10.0);
+    let f = bo105_tail_force(pole);
+    let (s, c) = i.sin_cos();
+    let want = q_s * Vector3::new(1.2 * c * s, 0.0, 1.2 * c * c + 0.01);
+    assert!((f - want).norm() < 1e-9 * q_s, "{f:?} against {want:?}");
+    for axis in [0, 1] {
+        let slope = |h: f64| {
+            let mut dv = Vector3::zeros();
+            dv[axis] = h;
+            (bo105_tail_force(pole + dv) - bo105_tail_force(pole - dv)) / (2.0 * h)
+        };
+        let reference = slope(1e-3);
+        assert!(reference.norm() < q_s, "∂F/∂v_{axis} = {reference:?}");
+        for h in [1e-2, 1e-4] {
+            let d = slope(h);
+            assert!(
+                (d - reference).norm() < 1e-5 * q_s,
+                "∂F/∂v_{axis} at step {h}: {d:?} against {reference:?}"
+            );
+        }
+    }
+}

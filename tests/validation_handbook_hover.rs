@@ -50,13 +50,20 @@ fn handbook_hover_formulas() {
     );
 
     let mut ok = true;
-    // K_v: the only download here is the fuselage's and the tail's in the K = 1 wake (the
-    // fuselage drag area is 7.6 ft², the tail's flat plate 26 ft², in a stream of q = ½ρv_i²
-    // ≈ 0.9 lb/ft²: about 30 lb, 0.6 % of W), so K_v must lie in [1, 1.01]; a thrust below the
-    // weight or a download above 1 % would mean a force is lost or double-counted.
-    let k_v_ok = (1.0..=1.01).contains(&k_v);
+    // K_v: the only download here is the fuselage's and the horizontal tail's, each a drag
+    // along the K = 1 vertical wake of speed v_i = −λΩR (Leishman 2006 eq. 6.29,
+    // D_v = ½ρv²f_v): the fuselage's vertical drag area 43.4 ft² (handbook-sample.toml) and the
+    // tail's flat plate S_T (C_D0 + C_N,90) = 21.4 × 1.21 ft², about 62 lb in all, so
+    // K_v = 1 + ½ρv_i² Σf / W. The fin (flow along its span) and the tail rotor add nothing
+    // to first order; ±0.001 (a tenth of the download) covers the fin's profile drag and the
+    // download's small tilt with the trim attitude. A thrust below this would mean a force
+    // lost, above it one double-counted.
+    let v_i = -lambda_formula * tip_speed;
+    let download_area_m2 = (43.4 + 21.4 * (0.01 + 1.2)) * FT * FT;
+    let k_v_expected = 1.0 + 0.5 * rho * v_i * v_i * download_area_m2 / weight;
+    let k_v_ok = (k_v - k_v_expected).abs() <= 0.001;
     println!(
-        "{:<34} ours {k_v:>10.4}        expected in [1, 1.01] {}",
+        "{:<34} ours {k_v:>10.4}        expected {k_v_expected:.4} ± 0.001 {}",
         "thrust / weight K_v",
         if k_v_ok { "ok" } else { "FAIL" }
     );

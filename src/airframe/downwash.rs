@@ -35,15 +35,25 @@ use nalgebra::Vector3;
 
 /// λ_i = μ tan α_c − λ, the induced inflow ratio v_i/ΩR recovered from the handbook's
 /// quantities (notes N§4.2(h) remark; `RotorWake` field definitions). Finite for any finite
-/// wake: tan of a finite f64 is finite, and μ = 0 makes the product 0.
+/// wake: tan of a finite f64 is finite.
+///
+/// At μ = 0 (hover, and climb or descent along the shaft) μ tan α_c = V sin α_c/ΩR is the
+/// axial velocity ratio, which the product no longer carries (α_c = ±90° or 0 with V = 0);
+/// there λ_i is v_i/ΩR from the wake's own induced velocity, the limit of the expression as
+/// μ → 0. Taking μ tan α_c = 0 instead would count a vertical velocity of the aircraft in
+/// the downwash, so that a heave perturbation about hover moved the wake at the tail with
+/// the aircraft (a wrong airframe heave damping, issue #5).
 pub fn induced_inflow_ratio(wake: &RotorWake) -> f64 {
     let mu = wake.advance_ratio;
-    let mu_tan = if mu == 0.0 {
-        0.0
-    } else {
-        mu * wake.disc_angle_of_attack_rad.tan()
-    };
-    mu_tan - wake.inflow_ratio
+    if mu == 0.0 {
+        // A wake of zero tip speed (a rotor at rest, `RotorWake::default()`) has no downwash.
+        return if wake.tip_speed_m_s > 0.0 {
+            wake.induced_velocity_m_s / wake.tip_speed_m_s
+        } else {
+            0.0
+        };
+    }
+    mu * wake.disc_angle_of_attack_rad.tan() - wake.inflow_ratio
 }
 
 /// The handbook's downwash angle at a component with interference factor `k`, rad:

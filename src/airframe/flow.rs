@@ -7,6 +7,16 @@
 //! β_s = atan2(v, u), where (u, v, w) is the component's velocity through the air. With those
 //! definitions the resolution below puts drag exactly along the relative wind; with the
 //! handbook's own α = tan⁻¹(w/u) it would be wrong to second order in the sideslip.
+//!
+//! # Vertical flow
+//!
+//! β_s is the azimuth of the in-plane velocity (u, v): as √(u²+v²)/|V| = cos α → 0 (a
+//! component in the vertical wake of a hovering rotor) it is undefined, and a model whose loads
+//! depend on β_s at fixed α is discontinuous there: a perturbation of u or v of any size swings
+//! β_s through large angles. The wind direction itself, (u, v, w)/|V|, stays smooth. A model
+//! that has to work in vertical flow must therefore either let its β_s-dependent loads vanish
+//! as cos α → 0 (the flat plate does: its lift C_N sin α cos α vanishes at 90°) or hand over to
+//! a load along the wind only, which [`vertical_flow_weight`] provides.
 
 use nalgebra::Vector3;
 
@@ -84,6 +94,28 @@ impl LocalFlow {
             force_n.dot(&self.side_direction()),
         )
     }
+}
+
+/// |α| up to which a blended model uses its forward-flight data alone, rad (45°: in-plane and
+/// vertical speed equal). ASSUMED, like the upper end: the handbook (seed 000 §4, §11) gives
+/// fuselage data at small α only and treats hover through a download factor K_v (§5.1.1,
+/// L2687-2691); the blend only needs to leave the data's own range untouched and reach the
+/// vertical-flow model well before the pole.
+pub const FORWARD_FLIGHT_LIMIT_RAD: f64 = std::f64::consts::FRAC_PI_4;
+/// |α| from which a blended model uses its vertical-flow load alone, rad (75°).
+pub const VERTICAL_FLOW_LIMIT_RAD: f64 = 75.0 * std::f64::consts::PI / 180.0;
+
+/// Weight of the vertical-flow model at elevation angle `alpha_rad`: 0 for
+/// |α| ≤ [`FORWARD_FLIGHT_LIMIT_RAD`], 1 for |α| ≥ [`VERTICAL_FLOW_LIMIT_RAD`], and the cubic
+/// smoothstep 3t² − 2t³ in between (t the fraction of the way), so that a blend
+/// (1 − w)·F_forward + w·F_vertical is continuous with a continuous first derivative (what
+/// trim and the central-difference linearization need). Within 15° of the pole the load is the
+/// vertical-flow one alone, which does not depend on β_s.
+pub fn vertical_flow_weight(alpha_rad: f64) -> f64 {
+    let t = (alpha_rad.abs() - FORWARD_FLIGHT_LIMIT_RAD)
+        / (VERTICAL_FLOW_LIMIT_RAD - FORWARD_FLIGHT_LIMIT_RAD);
+    let t = t.clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
 }
 
 #[cfg(test)]

@@ -9,11 +9,31 @@
 //! to the c.g. are data; the moment about the c.g. is the aerodynamic moment about that point
 //! plus r × F (handbook §11 eqs 37-38, notes N§2.4).
 //!
-//! At zero airspeed q = 0 and the loads vanish; in a hover wake the fuselage sits in a vertical
-//! stream and the data are read at its edge α (tables and polynomials both clamp).
+//! At zero airspeed q = 0 and the loads vanish.
+//!
+//! # Vertical flow (hover and low speed)
+//!
+//! The data (tables or polynomials) are forward-flight data, functions of α_FUS and β_s, given
+//! at small α. In a hover wake the fuselage sits in a vertical stream where β_s is undefined
+//! ([`crate::airframe::flow`]): data read there (at their clamped edge α) would give side
+//! force, lift and yawing moment that swing with the azimuth of an arbitrarily small in-plane
+//! velocity. There the fuselage is a bluff body in the rotor slipstream instead, with a
+//! **vertical drag D_v = q f_v acting in the direction of the slipstream** (Leishman,
+//! *Principles of Helicopter Aerodynamics*, 2nd ed., 2006, ch. 6 "Vertical drag and download
+//! penalty", eq. 6.29, D_v = ½ρv²f_v, v the slipstream velocity at the body), with f_v the
+//! vertical drag area (data; "simple estimates of download use a projected area and assume a
+//! drag coefficient of 0.3", typical downloads 1-4 % of the weight: a rotorcraft performance
+//! text reproduced at heli-air.net, "Fuselage download"). Along the local wind, that force is smooth in u, v
+//! and w: a small in-plane velocity tilts it, giving the in-plane damping −½ρ|V|f_v per unit
+//! velocity; no moment about the reference point.
+//!
+//! The two are blended on the local elevation angle α with
+//! [`crate::airframe::flow::vertical_flow_weight`]: the data alone for |α| ≤ 45°, the vertical
+//! drag alone for |α| ≥ 75°, C¹ in between. Forward flight (|α_FUS| well under 45°) is exactly
+//! the data.
 
 use crate::airframe::downwash::Downwash;
-use crate::airframe::flow::LocalFlow;
+use crate::airframe::flow::{LocalFlow, vertical_flow_weight};
 use crate::airframe::fuselage_coefficients::FuselageCoefficients;
 use crate::airframe::fuselage_polynomials::FuselagePolynomials;
 use crate::component::{Component, ComponentInput, Wrench};
@@ -35,6 +55,9 @@ pub struct Fuselage {
     /// Aerodynamic reference point, body coordinates relative to the c.g., m.
     pub reference_point_m: Vector3<f64>,
     pub aerodynamics: FuselageAerodynamics,
+    /// f_v, the vertical drag area (drag coefficient × projected area) of the vertical-flow
+    /// model, m².
+    pub vertical_drag_area_m2: f64,
     pub downwash: Downwash,
 }
 
@@ -62,9 +85,20 @@ impl Fuselage {
         let local = remote + self.downwash.velocity_body_m_s(input.rotor_wake.as_ref());
         let flow = LocalFlow::from_relative_wind(local, rho);
         let undisturbed = LocalFlow::from_relative_wind(remote, rho);
-        let (force_n, moment_at_reference_nm) = match &self.aerodynamics {
+        let (forward_force_n, forward_moment_nm) = match &self.aerodynamics {
             FuselageAerodynamics::Coefficients(c) => c.loads(&flow),
             FuselageAerodynamics::Polynomials(p) => p.loads(&flow),
+        };
+        let vertical_force_n =
+            -flow.dynamic_pressure_pa * self.vertical_drag_area_m2 * flow.wind_direction();
+        let w = vertical_flow_weight(flow.alpha_rad);
+        let (force_n, moment_at_reference_nm) = if w == 0.0 {
+            (forward_force_n, forward_moment_nm)
+        } else {
+            (
+                (1.0 - w) * forward_force_n + w * vertical_force_n,
+                (1.0 - w) * forward_moment_nm,
+            )
         };
         let (lift_n, drag_n, side_force_n) = flow.body_to_wind(force_n);
         let at_point = Wrench::force_at(force_n, self.reference_point_m);

@@ -11,11 +11,19 @@
 //!   left"). Positive fin incidence acts like positive sideslip: it turns the fin's leading
 //!   edge to the right and gives lift to the left at zero sideslip.
 //!
-//! In those axes the surface's local flow gives α_s = atan2(w_s, √(u_s²+v_s²)) and
-//! β_s = atan2(v_s, u_s) (notes N§2.2), the coefficients are read at α_s + i (handbook §7.6
+//! The incidence i turns the surface about its own y_s axis (nose up for i > 0), so the flow is
+//! taken in the **chord axes** (x_s, y_s, z_s rotated by i about y_s). There the local flow
+//! gives α_s = atan2(w_s, √(u_s²+v_s²)) and β_s = atan2(v_s, u_s) (notes N§2.2), and the
+//! coefficients are read at α_s. With no sideslip that is the handbook's α_s + i (§7.6
 //! α_LOCAL = α + i − ε, L11739-11757, with ε already inside α_s because the downwash is part of
-//! the local wind, see [`crate::airframe::downwash`]), and the forces are resolved with the
-//! handbook's wing/tail formulas (notes N§2.1, L2424-2426, L2472-2474, L2501-2503):
+//! the local wind, see [`crate::airframe::downwash`]), exactly. With sideslip it is the
+//! geometric angle of attack of the turned plate, where adding i to the elevation angle would
+//! not be: in particular, in the vertical wake of hover (α_s → ±90°, β_s undefined) α_s + i
+//! would give a flat-plate lift C_N sin(α_s + i) cos(α_s + i) ≠ 0 along a lift direction that
+//! swings with β_s, a load discontinuous in the in-plane velocity. In chord axes the flat
+//! plate's force is C_N,90 sin α_s q S along the plate normal plus C_D0 q S along the wind,
+//! smooth in every velocity component. The forces are resolved with the handbook's wing/tail
+//! formulas (notes N§2.1, L2424-2426, L2472-2474, L2501-2503):
 //! X = (L sin α_s − D cos α_s) cos β_s, Y = (L sin α_s − D cos α_s) sin β_s,
 //! Z = −(D sin α_s + L cos α_s), i.e. drag along the local wind and lift normal to it.
 //! For the fin these reduce to the handbook's VT forms (L2428-2433) when the body α is zero and
@@ -38,6 +46,13 @@ pub enum SurfaceOrientation {
     Horizontal,
     /// Span along body z (fin); lift positive to the left.
     Vertical,
+}
+
+/// Rotation taking surface-axis vectors into the chord axes of a surface turned nose up by
+/// `incidence_rad` about y_s: a flow along x_s reads α_s = i in them (see the module doc).
+fn surface_to_chord(incidence_rad: f64) -> Matrix3<f64> {
+    let (s, c) = incidence_rad.sin_cos();
+    Matrix3::new(c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c)
 }
 
 impl SurfaceOrientation {
@@ -70,9 +85,10 @@ pub struct LiftingSurface {
 /// Everything [`LiftingSurface::evaluate`] works out; the telemetry is a subset.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SurfaceLoads {
-    /// The surface's local flow in its own axes, downwash included.
+    /// The surface's local flow in its chord axes, downwash included.
     pub flow: LocalFlow,
-    /// α_s + i, the angle the coefficients are read at, rad.
+    /// α_s in chord axes (the handbook's α + i − ε with no sideslip), the angle the
+    /// coefficients are read at, rad.
     pub angle_of_attack_rad: f64,
     /// How much the downwash reduced the surface's angle of attack (the handbook's ε), rad.
     pub downwash_rad: f64,
@@ -87,14 +103,15 @@ pub struct SurfaceLoads {
 impl LiftingSurface {
     /// The loads at `input`.
     pub fn evaluate(&self, input: &ComponentInput) -> SurfaceLoads {
-        let to_surface = self.orientation.body_to_surface();
+        let to_surface =
+            surface_to_chord(self.incidence_rad) * self.orientation.body_to_surface();
         let rho = input.air.density_kg_m3;
         let remote = input.relative_wind_at(self.position_m);
         let local = remote + self.downwash.velocity_body_m_s(input.rotor_wake.as_ref());
         let flow = LocalFlow::from_relative_wind(to_surface * local, rho);
         let undisturbed = LocalFlow::from_relative_wind(to_surface * remote, rho);
 
-        let angle_of_attack_rad = flow.alpha_rad + self.incidence_rad;
+        let angle_of_attack_rad = flow.alpha_rad;
         let c = self.lift_curve.coefficients(angle_of_attack_rad);
         let qs = flow.dynamic_pressure_pa * self.area_m2;
         let (lift_n, drag_n) = (c.lift * qs, c.drag * qs);

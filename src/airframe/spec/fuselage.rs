@@ -1,6 +1,6 @@
 //! Spec of the fuselage: reference point, downwash, and exactly one of the two data forms.
 
-use super::{DownwashSpec, bounded, finite, positive};
+use super::{DownwashSpec, bounded, finite, non_negative, positive};
 use crate::airframe::fuselage::{Fuselage, FuselageAerodynamics};
 use crate::airframe::fuselage_coefficients::FuselageCoefficients;
 use crate::airframe::fuselage_polynomials::FuselagePolynomials;
@@ -16,6 +16,7 @@ use std::f64::consts::FRAC_PI_2;
 /// name = "fuselage"
 /// reference_point = [0, 0, 0]
 /// downwash = { factor = 1.0 }
+/// vertical_drag_area = "2.25 m^2"   # f_v of the vertical-flow (download) model
 /// [coefficients]   # or [polynomials]
 /// ```
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -26,6 +27,9 @@ pub struct FuselageSpec {
     /// z down) or station/butt line/water line ([`crate::geometry`]).
     pub reference_point: PositionSpec,
     pub downwash: DownwashSpec,
+    /// f_v: the drag area in vertical flow (hover download), a drag coefficient times the
+    /// projected (planform) area; see [`crate::airframe::fuselage`].
+    pub vertical_drag_area: Area,
     // Boxed so that a spec enum holding a fuselage stays small (clippy::large_enum_variant).
     #[serde(default)]
     pub coefficients: Option<Box<FuselageCoefficientsSpec>>,
@@ -60,6 +64,7 @@ impl FuselageSpec {
             name: self.name.clone(),
             reference_point_m: frame.body_position_m("reference_point", &self.reference_point)?,
             aerodynamics,
+            vertical_drag_area_m2: non_negative("vertical_drag_area", self.vertical_drag_area.si())?,
             downwash: self.downwash.build().map_err(|e| e.within("downwash"))?,
         })
     }
