@@ -278,3 +278,96 @@ fn cli_bad_input_exits_non_zero_with_the_reason() {
     assert_eq!(stdout.matches("trim: ").count(), 3, "{stdout}");
     assert!(stderr.contains("no speed of the sweep trimmed"), "{stderr}");
 }
+
+/// Mode names are stable along a sweep (issue #5): the BO-105 from hover to 160 kt in 20-kt
+/// steps. Named from the eigenvector alone, slow coupled roots changed name from speed to
+/// speed (the hover oscillation read as a Dutch roll, the 60-kt phugoid as a Dutch roll, two
+/// roots as heave at 20-60 kt), so the locus lines broke. Tracked (src/linearize/tracking.rs):
+///
+/// * every root except the heading zero belongs to a track, no track twice at one speed, and a
+///   track's kind and name are the same at all its speeds;
+/// * the physically continuous modes are single unbroken tracks over all nine speeds: the roll
+///   subsidence (|λ| ≈ 14.5 /s, the centre-spring rotor's L_p, at every speed), the phugoid
+///   (oscillatory from hover to 100 kt, splitting into a real divergence above), the heave
+///   (from the hover pitch subsidence −4 /s to the −7 /s heave of cruise, Su & Cao's −6.04 at
+///   μ = 0.2 on the way) and the Dutch roll (oscillatory everywhere, its frequency rising with
+///   speed from 0.45 to about 2 rad/s);
+/// * along a track consecutive roots differ by less than the matching limit (relative
+///   distance ≤ 1), i.e. the lines join neighbours.
+#[test]
+fn mode_names_are_stable_along_a_bo105_sweep() {
+    let model = Model::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/aircraft/bo105.toml"),
+    )
+    .unwrap();
+    let speeds: Vec<f64> = (0..=8).map(|i| 20.0 * KT * i as f64).collect();
+    let s = sweep(
+        &model,
+        &TrimCondition::level(0.0, 0.0),
+        &speeds,
+        G,
+        &StepSizes::default(),
+        false,
+    );
+    assert_eq!(s.succeeded(), 9);
+    println!("{s}");
+    use helidyn::linearize::{Mode, ModeKind};
+    let mut by_track: std::collections::BTreeMap<usize, Vec<(usize, &Mode)>> = Default::default();
+    for (i, p) in s.points.iter().enumerate() {
+        let mut seen = Vec::new();
+        for m in &p.modes {
+            if m.kind == ModeKind::Heading {
+                continue;
+            }
+            let t = m.track.expect("every non-heading mode is tracked");
+            assert!(!seen.contains(&t), "track {t} twice at speed {i}");
+            seen.push(t);
+            by_track.entry(t).or_default().push((i, m));
+        }
+    }
+    for (t, members) in &by_track {
+        let (kind, name) = (members[0].1.kind, &members[0].1.name);
+        for (i, m) in members {
+            assert_eq!(m.kind, kind, "track {t} changes kind at speed {i}");
+            // The name may only change between subsidence and divergence, or to the phugoid's
+            // aperiodic form where its pair splits.
+            let stem = |n: &str| {
+                n.replace("divergence", "")
+                    .replace("subsidence", "")
+                    .replace(" (aperiodic)", "")
+            };
+            assert_eq!(stem(&m.name), stem(name), "track {t} renamed at speed {i}");
+        }
+        for pair in members.windows(2) {
+            let (a, b) = (pair[0].1, pair[1].1);
+            let (ra, rb) = (
+                nalgebra::Complex::new(a.real_per_s, a.imag_rad_s),
+                nalgebra::Complex::new(b.real_per_s, b.imag_rad_s),
+            );
+            assert!(
+                (ra - rb).norm() <= ra.norm().max(rb.norm()).max(0.1),
+                "track {t} jumps from {ra} to {rb}"
+            );
+        }
+    }
+    let full = |kind: ModeKind| {
+        by_track
+            .values()
+            .filter(|m| m.len() == 9 && m[0].1.kind == kind)
+            .collect::<Vec<_>>()
+    };
+    let roll = full(ModeKind::Roll);
+    assert_eq!(roll.len(), 1, "one roll subsidence track");
+    assert!(roll[0].iter().all(|(_, m)| (-16.0..-13.0).contains(&m.real_per_s)));
+    let phugoid = full(ModeKind::Phugoid);
+    assert_eq!(phugoid.len(), 1, "one phugoid track");
+    assert!(phugoid[0][..6].iter().all(|(_, m)| m.is_oscillatory()));
+    let heave = full(ModeKind::Heave);
+    assert_eq!(heave.len(), 1, "one heave track");
+    let (first, last) = (heave[0][0].1.real_per_s, heave[0][8].1.real_per_s);
+    assert!((-4.5..-3.5).contains(&first) && (-8.0..-6.5).contains(&last), "{first} {last}");
+    let dutch_roll = full(ModeKind::DutchRoll);
+    assert_eq!(dutch_roll.len(), 1, "one Dutch roll track");
+    assert!(dutch_roll[0].iter().all(|(_, m)| m.is_oscillatory()));
+    assert!(dutch_roll[0][8].1.imag_rad_s > 1.5);
+}

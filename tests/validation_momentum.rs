@@ -124,9 +124,11 @@ fn balance(aircraft: &Aircraft, speed_m_s: f64) {
     force += f;
     moment += m_ref + aircraft.fuselage_reference_m.cross(&f);
 
-    // Surfaces report α + i and their lift and drag; their local flow is the flight velocity
-    // plus the main rotor's downwash K v₀ along body z (K = 1 in all shipped files), read from
-    // the main rotor's own telemetry.
+    // Surfaces report their angle of attack and their lift and drag in chord axes: the surface
+    // axes turned nose up by the incidence i about y_s (src/airframe/lifting_surface.rs), so
+    // α = i for a flow along x_s. Their local flow is the flight velocity plus the main rotor's
+    // downwash K v₀ along body z (K = 1 in all shipped files), read from the main rotor's own
+    // telemetry.
     let v = p.state.velocity_body_m_s;
     let v0 = t.get("main_rotor", "induced_velocity_m_s");
     for s in &aircraft.surfaces {
@@ -137,22 +139,26 @@ fn balance(aircraft: &Aircraft, speed_m_s: f64) {
         } else {
             through_air
         };
-        let alpha = vs.z.atan2(vs.x.hypot(vs.y));
-        let beta = vs.y.atan2(vs.x);
-        let reported = t.get(s.name, "angle_of_attack_rad") - s.incidence_rad;
+        // Chord axes: x_c = x_s cos i − z_s sin i, z_c = x_s sin i + z_s cos i (and back).
+        let (si, ci) = s.incidence_rad.sin_cos();
+        let vc = Vector3::new(ci * vs.x - si * vs.z, vs.y, si * vs.x + ci * vs.z);
+        let alpha = vc.z.atan2(vc.x.hypot(vc.y));
+        let beta = vc.y.atan2(vc.x);
+        let reported = t.get(s.name, "angle_of_attack_rad");
         assert!(
             (reported - alpha).abs() < 1e-9,
             "{} {}: flow angle {reported} reported, {alpha} rebuilt",
             aircraft.file,
             s.name
         );
-        let fs = wind_axis_force(
+        let fc = wind_axis_force(
             t.get(s.name, "lift_n"),
             t.get(s.name, "drag_n"),
             0.0,
             alpha,
             beta,
         );
+        let fs = Vector3::new(ci * fc.x + si * fc.z, fc.y, -si * fc.x + ci * fc.z);
         let fb = if s.vertical {
             Vector3::new(fs.x, fs.z, -fs.y)
         } else {

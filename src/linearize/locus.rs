@@ -1,6 +1,6 @@
 //! The root-locus picture of a speed sweep: the characteristic roots in the complex plane,
-//! one colour per kind of mode, the roots of one mode joined in speed order (where each speed
-//! has exactly one root of that kind) and an oscillatory mode's first and last speeds labelled. Two panels: every root, and the neighbourhood of the origin where
+//! one colour per kind of mode, the roots of one mode (one track of the sweep,
+//! [`super::tracking`]) joined in speed order and an oscillatory mode's first and last speeds labelled. Two panels: every root, and the neighbourhood of the origin where
 //! the slow modes (phugoid, spiral) live and a fast roll subsidence would squeeze them into a
 //! corner. Only the upper half plane is drawn: the roots come in conjugate pairs.
 //!
@@ -46,6 +46,7 @@ fn colour(kind: ModeKind) -> RGBColor {
 #[derive(Debug, Clone, Copy)]
 struct Marker {
     kind: ModeKind,
+    track: Option<usize>,
     speed_index: usize,
     speed_kt: f64,
     re: f64,
@@ -61,6 +62,7 @@ fn markers(sweep: &Sweep) -> Vec<Marker> {
             }
             out.push(Marker {
                 kind: m.kind,
+                track: m.track,
                 speed_index: i,
                 speed_kt: p.airspeed_kt,
                 re: m.real_per_s,
@@ -71,30 +73,24 @@ fn markers(sweep: &Sweep) -> Vec<Marker> {
     out
 }
 
-/// The roots of one kind joined in speed order, where each speed has exactly one of it.
+/// The roots of one kind joined into lines, one per mode track of the sweep
+/// ([`super::tracking`]), in speed order.
 fn tracks(markers: &[Marker], kind: ModeKind) -> Vec<Vec<Marker>> {
-    let of_kind: Vec<Marker> = markers.iter().copied().filter(|m| m.kind == kind).collect();
-    let mut out: Vec<Vec<Marker>> = Vec::new();
-    let mut current: Vec<Marker> = Vec::new();
-    let count = |i: usize| of_kind.iter().filter(|m| m.speed_index == i).count();
-    for m in &of_kind {
-        let single = count(m.speed_index) == 1;
-        let follows = current
-            .last()
-            .is_some_and(|l| l.speed_index + 1 == m.speed_index);
-        if single && follows {
-            current.push(*m);
-        } else {
-            if current.len() > 1 {
-                out.push(std::mem::take(&mut current));
-            }
-            current = if single { vec![*m] } else { Vec::new() };
+    let mut out: Vec<(usize, Vec<Marker>)> = Vec::new();
+    for m in markers.iter().filter(|m| m.kind == kind) {
+        let Some(t) = m.track else { continue };
+        match out.iter_mut().find(|x| x.0 == t) {
+            Some(x) => x.1.push(*m),
+            None => out.push((t, vec![*m])),
         }
     }
-    if current.len() > 1 {
-        out.push(current);
-    }
-    out
+    out.into_iter()
+        .map(|(_, mut line)| {
+            line.sort_by_key(|m| m.speed_index);
+            line
+        })
+        .filter(|line| line.len() > 1)
+        .collect()
 }
 
 /// Axis range around `values` with a margin, and always containing `must`.

@@ -41,6 +41,7 @@ mod sas;
 mod steps;
 mod sweep;
 mod system;
+mod tracking;
 
 pub use derivatives::{Derivative, Derivatives};
 pub use eigen::{EigenError, characteristic_polynomial, eigenvalues, eigenvector};

@@ -68,6 +68,10 @@ pub struct Mode {
     /// The normalised eigenvector magnitudes that decided the name, largest first, those above
     /// 0.05 (see [`name_modes`] for the normalisation).
     pub dominant: Vec<(String, f64)>,
+    /// In a speed sweep, the mode's track (the same mode at the other speeds; see
+    /// [`super::tracking`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub track: Option<usize>,
 }
 
 impl Mode {
@@ -87,6 +91,7 @@ impl Mode {
             time_to_half_s: (a < 0.0).then(|| LN_2 / -a),
             time_to_double_s: (a > 0.0).then(|| LN_2 / a),
             dominant: Vec::new(),
+            track: None,
         }
     }
 
@@ -226,7 +231,8 @@ pub fn name_modes(
     Ok(modes)
 }
 
-fn label(m: &Mode) -> String {
+/// The name of a mode of kind `m.kind` (subsidence or divergence by the sign of its root).
+pub(crate) fn label(m: &Mode) -> String {
     let stable = m.real_per_s < 0.0;
     let aperiodic = |stem: &str| {
         if stable {

@@ -11,8 +11,12 @@
 //! jumps as the flow through it reverses, as in a vertical rotor wake in hover) the
 //! derivatives do not converge, and the table marks the row rather than print roots that
 //! look as good as the others.
+//!
+//! The modes are followed from speed to speed ([`super::tracking`]): each keeps one name
+//! along the sweep, and the picture joins a mode's roots into one line.
 
 use super::modes::{Mode, ModeKind};
+use super::tracking::track_modes;
 use super::{LinearizeError, StepSizes, linearize, trim_and_linearize};
 use crate::aircraft::Model;
 use crate::trim::TrimCondition;
@@ -160,7 +164,7 @@ pub fn sweep(
     steps: &StepSizes,
     sas: bool,
 ) -> Sweep {
-    let points = speeds
+    let mut points: Vec<SweepPoint> = speeds
         .iter()
         .map(|&v| {
             let at = TrimCondition {
@@ -201,6 +205,14 @@ pub fn sweep(
             }
         })
         .collect();
+    let mut modes: Vec<Vec<Mode>> = points
+        .iter_mut()
+        .map(|p| std::mem::take(&mut p.modes))
+        .collect();
+    track_modes(&mut modes);
+    for (p, m) in points.iter_mut().zip(modes) {
+        p.modes = m;
+    }
     Sweep {
         aircraft: model.name.clone(),
         sas,
