@@ -18,7 +18,11 @@
 //! * the heave subsidence (rotor heave damping): inside the published spread 4.74–7.09 /s
 //!   widened by 10 %;
 //! * the pitch subsidence: only stable and within a factor 2.5 of 0.58 /s: ours is half of
-//!   theirs (not understood; see the report);
+//!   theirs. The cause is the fuselage's pitch stiffness (test
+//!   `pitch_subsidence_is_set_by_the_fuselage_pitch_stiffness` below): Padfield's polynomial
+//!   M = … + 12752 α N·m at 30.48 m/s outweighs the tailplane, so M_w ≈ +0.08 /(m·s) and the
+//!   pitch-heave product Z_w M_q − M_w (V + Z_q) nearly cancels; the slow root is then what is
+//!   left by the coupling with u. Su & Cao use Biggers' wind-tunnel fuselage instead;
 //! * the roll subsidence: with uniform inflow no inflow perturbation opposes the roll-rate
 //!   flapping, so the damping is too high, by up to 45 %; with Pitt-Peters (the analogue of
 //!   their H = 1 first-harmonic inflow) within 15 %;
@@ -461,4 +465,56 @@ fn bo105_proportional_sas_stabilizes_the_phugoid_as_in_table_v() {
     let xu = lin.derivatives.get("X_u").unwrap().normalized_si;
     println!("Z_w/m {zw:.4} /s, X_u/m {xu:.4} /s");
     assert!((l3[0] / zw - 1.0).abs() < 0.25 && (l4 / xu - 1.0).abs() < 0.25);
+}
+
+/// Why our pitch subsidence is half Su & Cao's (−0.29 against −0.58 /s). In the pitch-heave
+/// approximation (Padfield, *Helicopter Flight Dynamics*, 2nd ed., §4.4, the short-period
+/// approximation of a helicopter in forward flight) the two roots solve
+/// λ² − (Z_w + M_q) λ + Z_w M_q − M_w (V + Z_q) = 0 (normalized derivatives); with a large
+/// positive M_w the constant term nearly cancels, one root goes to the origin, and what is
+/// left of the pitch subsidence is set by the coupling with u. Here the fuselage polynomial
+/// alone gives M_w,fus = 12752 N·m/rad × (q/q_ref)/(V I_yy), which is larger than the
+/// aircraft's whole M_w (the tailplane and the rotor together stabilize, but less): the
+/// constant term is within 10 % of Z_w M_q of zero. Halving the fuselage's M_α (a diagnostic,
+/// not a fix: the data are Padfield's) moves the pitch root to −0.50 /s: it must land
+/// between 1.5 times ours and Su & Cao's −0.58.
+#[test]
+fn pitch_subsidence_is_set_by_the_fuselage_pitch_stiffness() {
+    let text = shipped_text();
+    let (model, lin) = linearized(text.clone());
+    let d = |n: &str| lin.derivatives.get(n).unwrap().normalized_si;
+    let (z_w, m_w, m_q, z_q) = (d("Z_w"), d("M_w"), d("M_q"), d("Z_q"));
+    let constant = z_w * m_q - m_w * (SPEED_M_S + z_q);
+    let rho = lin.trim.air.density_kg_m3;
+    let q_ratio = (rho * SPEED_M_S * SPEED_M_S) / (1.225 * 30.48 * 30.48);
+    let iyy = model.mass.inertia_kg_m2[(1, 1)];
+    let m_w_fuselage = 12752.0 * q_ratio / (SPEED_M_S * iyy);
+    let pitch = roots_of(&lin).pitch;
+    println!(
+        "Z_w {z_w:.4}, M_w {m_w:.4} (fuselage alone {m_w_fuselage:.4}), M_q {m_q:.4}: \
+         Z_w M_q − M_w (V + Z_q) = {constant:.4} against Z_w M_q = {:.4}; pitch root {pitch:.4}",
+        z_w * m_q
+    );
+    assert!(m_w_fuselage > m_w && m_w > 0.0);
+    assert!(constant.abs() < 0.1 * z_w * m_q, "{constant}");
+
+    let anchor = "moment_y_nm = { alpha = [-1191.8, 12752.0,";
+    assert!(text.contains(anchor), "bo105.toml changed: update the anchor");
+    let halved = text.replacen(anchor, "moment_y_nm = { alpha = [-1191.8, 6376.0,", 1);
+    let (_, lin_half) = linearized(halved);
+    let real: Vec<f64> = lin_half
+        .analyse()
+        .unwrap()
+        .modes
+        .iter()
+        .filter(|m| !m.is_oscillatory() && (-2.0..-0.15).contains(&m.real_per_s))
+        .map(|m| m.real_per_s)
+        .collect();
+    println!("with the fuselage M_α halved: real roots in (−2, −0.15): {real:?}");
+    assert_eq!(real.len(), 1, "{real:?}");
+    assert!(
+        real[0] < 1.5 * pitch && real[0] >= TABLE_I_PITCH,
+        "{} against {pitch}",
+        real[0]
+    );
 }
