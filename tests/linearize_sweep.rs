@@ -293,7 +293,8 @@ fn cli_bad_input_exits_non_zero_with_the_reason() {
 ///   μ = 0.2 on the way) and the Dutch roll (oscillatory everywhere, its frequency rising with
 ///   speed from 0.45 to about 2 rad/s);
 /// * along a track consecutive roots differ by less than the matching limit (relative
-///   distance ≤ 1), i.e. the lines join neighbours.
+///   distance ≤ 1), i.e. the lines join neighbours;
+/// * the hover heave and yaw subsidences are tracked into the pitch subsidence and the spiral.
 #[test]
 fn mode_names_are_stable_along_a_bo105_sweep() {
     let model = Model::load(
@@ -370,4 +371,14 @@ fn mode_names_are_stable_along_a_bo105_sweep() {
     assert_eq!(dutch_roll.len(), 1, "one Dutch roll track");
     assert!(dutch_roll[0].iter().all(|(_, m)| m.is_oscillatory()));
     assert!(dutch_roll[0][8].1.imag_rad_s > 1.5);
+    // The hover heave subsidence (Z_w/m ≈ −0.31 /s, tests/linearize_hover.rs) continues into
+    // the forward-flight pitch subsidence (−0.29 /s at μ = 0.2, tests/linearize_bo105.rs), and
+    // the hover yaw subsidence (N_r ≈ −0.5 /s) into the spiral: one track each.
+    let pitch = full(ModeKind::Pitch);
+    assert_eq!(pitch.len(), 1, "one pitch track");
+    assert!(pitch[0].iter().all(|(_, m)| !m.is_oscillatory() && m.real_per_s < 0.0));
+    assert!((pitch[0][0].1.real_per_s + 0.309).abs() < 0.01);
+    let spiral = full(ModeKind::Spiral);
+    assert_eq!(spiral.len(), 1, "one spiral track");
+    assert!((spiral[0][0].1.real_per_s + 0.504).abs() < 0.01);
 }

@@ -18,10 +18,15 @@
 //! cheapest pair, a pair accepted below [`MATCH_COST_LIMIT`]; an unmatched mode starts a new
 //! track. The root locus is the usual continuous-parameter picture (Padfield, *Helicopter
 //! Flight Dynamics*, 2nd ed., §4.4: roots traced against speed), and following a root by
-//! continuity with its eigenvector is what makes a line of it. Each track then takes the kind
-//! most of its speeds gave it; where two tracks overlapping in speed would take the same kind,
-//! the one with more votes keeps it and the other takes its next most frequent kind not
-//! taken. The heading (zero) root is left as it is.
+//! continuity with its eigenvector is what makes a line of it. Each track then takes the
+//! group (longitudinal or lateral) most of its speeds gave it, and of that group the kind most
+//! of its speeds gave it; where two tracks overlapping in speed would take the same kind, the
+//! one with more votes keeps it and the other takes its next most frequent kind of its group
+//! not taken (of the other group if none is left). So a mode may carry the name it has over most of the sweep at a speed where its
+//! eigenvector alone would read otherwise: the BO-105's hover heave subsidence, which becomes
+//! the forward-flight pitch subsidence, is named pitch throughout (the heave name goes to the
+//! hover pitch subsidence, which becomes the cruise heave mode), and its hover yaw subsidence,
+//! which becomes the spiral, is named spiral. The heading (zero) root is left as it is.
 
 use super::modes::{Mode, ModeKind, label};
 use nalgebra::Complex;
@@ -33,6 +38,23 @@ pub const MATCH_COST_LIMIT: f64 = 1.0;
 /// Root distances are relative to the larger root, but not below this, 1/s: slow roots near
 /// the origin move by a few hundredths of 1/s per step and would otherwise never match.
 const ROOT_SCALE_FLOOR: f64 = 0.1;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Group {
+    Longitudinal,
+    Lateral,
+    Neither,
+}
+
+fn group(kind: ModeKind) -> Group {
+    match kind {
+        ModeKind::Pitch | ModeKind::Heave | ModeKind::Phugoid | ModeKind::ShortPeriod => {
+            Group::Longitudinal
+        }
+        ModeKind::Roll | ModeKind::Spiral | ModeKind::Yaw | ModeKind::DutchRoll => Group::Lateral,
+        _ => Group::Neither,
+    }
+}
 
 const SHAPE_STATES: [&str; 6] = ["u", "v", "w", "phi", "theta", "psi"];
 
@@ -130,9 +152,20 @@ pub fn track_modes(speeds: &mut [Vec<Mode>]) {
                 chosen[o] == Some(k) && speeds_of(o).iter().any(|s| mine.contains(s))
             })
         };
-        let kind = votes[t]
+        // The track's group (longitudinal or lateral) by the votes, then its most frequent
+        // kind of that group not taken; if all are, the other group's.
+        let group_votes = |g: Group| {
+            votes[t]
+                .iter()
+                .filter(|v| group(v.0) == g)
+                .map(|v| v.1)
+                .sum::<usize>()
+        };
+        let mut groups = [Group::Longitudinal, Group::Lateral, Group::Neither];
+        groups.sort_by_key(|&g| std::cmp::Reverse(group_votes(g)));
+        let kind = groups
             .iter()
-            .map(|v| v.0)
+            .flat_map(|&g| votes[t].iter().map(|v| v.0).filter(move |&k| group(k) == g))
             .find(|&k| k == ModeKind::Other || !taken(k))
             .unwrap_or(votes[t][0].0);
         chosen[t] = Some(kind);
