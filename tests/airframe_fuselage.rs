@@ -351,7 +351,12 @@ fn vertical_flow_is_smooth_in_the_in_plane_velocity() {
     let scale = 0.5 * rho * f_v * w.abs();
     let pole = Vector3::new(0.0, 0.0, w);
     let (f0, m0) = bo105_at_velocity(pole);
-    assert_close("download at the pole [N]", f0.z, 0.5 * rho * f_v * w * w, 1e-9);
+    assert_close(
+        "download at the pole [N]",
+        f0.z,
+        0.5 * rho * f_v * w * w,
+        1e-9,
+    );
     assert_close("no axial force [N]", f0.x, 0.0, 1e-9);
     assert_close("no side force [N]", f0.y, 0.0, 1e-9);
     assert!(m0.norm() < 1e-9, "moment in vertical flow: {m0:?}");
@@ -376,7 +381,12 @@ fn vertical_flow_is_smooth_in_the_in_plane_velocity() {
                     want[k],
                     1e-5 * scale,
                 );
-                assert_close(&format!("∂M_{k}/∂v_{axis} at step {h}"), dm[k], 0.0, 1e-5 * scale);
+                assert_close(
+                    &format!("∂M_{k}/∂v_{axis} at step {h}"),
+                    dm[k],
+                    0.0,
+                    1e-5 * scale,
+                );
             }
         }
     }

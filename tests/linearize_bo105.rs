@@ -499,7 +499,10 @@ fn pitch_subsidence_is_set_by_the_fuselage_pitch_stiffness() {
     assert!(constant.abs() < 0.1 * z_w * m_q, "{constant}");
 
     let anchor = "moment_y_nm = { alpha = [-1191.8, 12752.0,";
-    assert!(text.contains(anchor), "bo105.toml changed: update the anchor");
+    assert!(
+        text.contains(anchor),
+        "bo105.toml changed: update the anchor"
+    );
     let halved = text.replacen(anchor, "moment_y_nm = { alpha = [-1191.8, 6376.0,", 1);
     let (_, lin_half) = linearized(halved);
     let real: Vec<f64> = lin_half

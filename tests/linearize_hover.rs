@@ -135,9 +135,8 @@ fn check_hover(file: &str, rotor: &Rotor) -> f64 {
     // Heave damping of the rotor against the closed form.
     let mass = lin.mass.mass_kg;
     let h = 0.01;
-    let rotor_z_w = (rotor_z_force(&model, &point, h)
-        - rotor_z_force(&model, &point, -h))
-        / (2.0 * h);
+    let rotor_z_w =
+        (rotor_z_force(&model, &point, h) - rotor_z_force(&model, &point, -h)) / (2.0 * h);
     let thrust = -rotor_z_force(&model, &point, 0.0);
     let rho = point.air.density_kg_m3;
     let (closed, airframe) = closed_form_z_w(rotor, rho, thrust);
@@ -198,7 +197,10 @@ fn bo105_hover() {
         .collect();
     println!("  heave root {heave:?} against Z_w/m {z_w:.4}");
     assert_eq!(heave.len(), 1, "{heave:?}");
-    assert!((heave[0] / z_w - 1.0).abs() < 0.01, "{heave:?} against {z_w}");
+    assert!(
+        (heave[0] / z_w - 1.0).abs() < 0.01,
+        "{heave:?} against {z_w}"
+    );
 }
 
 /// The handbook sample's teetering rotor gives almost no pitch damping (M_q/I_yy −0.13 /s),

@@ -297,10 +297,9 @@ fn cli_bad_input_exits_non_zero_with_the_reason() {
 /// * the hover heave and yaw subsidences are tracked into the pitch subsidence and the spiral.
 #[test]
 fn mode_names_are_stable_along_a_bo105_sweep() {
-    let model = Model::load(
-        &Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/aircraft/bo105.toml"),
-    )
-    .unwrap();
+    let model =
+        Model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/aircraft/bo105.toml"))
+            .unwrap();
     let speeds: Vec<f64> = (0..=8).map(|i| 20.0 * KT * i as f64).collect();
     let s = sweep(
         &model,
@@ -359,14 +358,21 @@ fn mode_names_are_stable_along_a_bo105_sweep() {
     };
     let roll = full(ModeKind::Roll);
     assert_eq!(roll.len(), 1, "one roll subsidence track");
-    assert!(roll[0].iter().all(|(_, m)| (-16.0..-13.0).contains(&m.real_per_s)));
+    assert!(
+        roll[0]
+            .iter()
+            .all(|(_, m)| (-16.0..-13.0).contains(&m.real_per_s))
+    );
     let phugoid = full(ModeKind::Phugoid);
     assert_eq!(phugoid.len(), 1, "one phugoid track");
     assert!(phugoid[0][..6].iter().all(|(_, m)| m.is_oscillatory()));
     let heave = full(ModeKind::Heave);
     assert_eq!(heave.len(), 1, "one heave track");
     let (first, last) = (heave[0][0].1.real_per_s, heave[0][8].1.real_per_s);
-    assert!((-4.5..-3.5).contains(&first) && (-8.0..-6.5).contains(&last), "{first} {last}");
+    assert!(
+        (-4.5..-3.5).contains(&first) && (-8.0..-6.5).contains(&last),
+        "{first} {last}"
+    );
     let dutch_roll = full(ModeKind::DutchRoll);
     assert_eq!(dutch_roll.len(), 1, "one Dutch roll track");
     assert!(dutch_roll[0].iter().all(|(_, m)| m.is_oscillatory()));
@@ -376,7 +382,11 @@ fn mode_names_are_stable_along_a_bo105_sweep() {
     // the hover yaw subsidence (N_r ≈ −0.5 /s) into the spiral: one track each.
     let pitch = full(ModeKind::Pitch);
     assert_eq!(pitch.len(), 1, "one pitch track");
-    assert!(pitch[0].iter().all(|(_, m)| !m.is_oscillatory() && m.real_per_s < 0.0));
+    assert!(
+        pitch[0]
+            .iter()
+            .all(|(_, m)| !m.is_oscillatory() && m.real_per_s < 0.0)
+    );
     assert!((pitch[0][0].1.real_per_s + 0.309).abs() < 0.01);
     let spiral = full(ModeKind::Spiral);
     assert_eq!(spiral.len(), 1, "one spiral track");

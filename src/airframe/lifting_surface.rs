@@ -103,8 +103,7 @@ pub struct SurfaceLoads {
 impl LiftingSurface {
     /// The loads at `input`.
     pub fn evaluate(&self, input: &ComponentInput) -> SurfaceLoads {
-        let to_surface =
-            surface_to_chord(self.incidence_rad) * self.orientation.body_to_surface();
+        let to_surface = surface_to_chord(self.incidence_rad) * self.orientation.body_to_surface();
         let rho = input.air.density_kg_m3;
         let remote = input.relative_wind_at(self.position_m);
         let local = remote + self.downwash.velocity_body_m_s(input.rotor_wake.as_ref());

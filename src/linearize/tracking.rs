@@ -77,7 +77,8 @@ fn cost(a: &Mode, b: &Mode) -> f64 {
     let distance = (ra - rb).norm() / ra.norm().max(rb.norm()).max(ROOT_SCALE_FLOOR);
     let (sa, sb) = (shape(a), shape(b));
     let dot: f64 = sa.iter().zip(&sb).map(|(x, y)| x * y).sum();
-    let norms = sa.iter().map(|x| x * x).sum::<f64>().sqrt() * sb.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let norms =
+        sa.iter().map(|x| x * x).sum::<f64>().sqrt() * sb.iter().map(|x| x * x).sum::<f64>().sqrt();
     let cosine = if norms > 0.0 { dot / norms } else { 0.0 };
     distance + (1.0 - cosine)
 }
@@ -137,7 +138,7 @@ pub fn track_modes(speeds: &mut [Vec<Mode>]) {
                     None => v.push((k, 1)),
                 }
             }
-            v.sort_by(|a, b| b.1.cmp(&a.1));
+            v.sort_by_key(|x| std::cmp::Reverse(x.1));
             v
         })
         .collect();
@@ -148,9 +149,8 @@ pub fn track_modes(speeds: &mut [Vec<Mode>]) {
     for &t in &order {
         let mine = speeds_of(t);
         let taken = |k: ModeKind| {
-            (0..tracks.len()).any(|o| {
-                chosen[o] == Some(k) && speeds_of(o).iter().any(|s| mine.contains(s))
-            })
+            (0..tracks.len())
+                .any(|o| chosen[o] == Some(k) && speeds_of(o).iter().any(|s| mine.contains(s)))
         };
         // The track's group (longitudinal or lateral) by the votes, then its most frequent
         // kind of that group not taken; if all are, the other group's.

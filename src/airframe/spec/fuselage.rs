@@ -64,7 +64,10 @@ impl FuselageSpec {
             name: self.name.clone(),
             reference_point_m: frame.body_position_m("reference_point", &self.reference_point)?,
             aerodynamics,
-            vertical_drag_area_m2: non_negative("vertical_drag_area", self.vertical_drag_area.si())?,
+            vertical_drag_area_m2: non_negative(
+                "vertical_drag_area",
+                self.vertical_drag_area.si(),
+            )?,
             downwash: self.downwash.build().map_err(|e| e.within("downwash"))?,
         })
     }
