@@ -16,7 +16,7 @@
 //!
 //! # Heave damping in hover, closed form
 //!
-//! Padfield (2007, ch. 4, §4.3 "the heave subsidence in hover") combines blade-element thrust
+//! Padfield (2007, ch. 4, the hover heave damping derivative Z_w) combines blade-element thrust
 //! with momentum inflow: with C_T = (aσ/2)(θ/3 − λ/2) and C_T = 2λ_i(λ_i + λ_c) at λ_c = 0,
 //! dC_T/dλ_c = −2aσλ_i/(16λ_i + aσ), i.e. Z_w = −ρAΩR·2aσλ_i/(16λ_i + aσ). Both rotors here
 //! have a tip-loss factor B = 0.97 and a 0.1 R root cut-out, over which the same integration

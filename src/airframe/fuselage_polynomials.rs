@@ -9,7 +9,8 @@
 //! Arguments are clamped to the stated validity range (|α|, |β| < 20° for the BO-105): a cubic
 //! carried beyond its fit grows without bound (the BO-105 X polynomial gives −17.9 kN at
 //! α = −90°, thirty times its zero-α drag), whereas the edge value is at least a fitted one. This is therefore not a
-//! hover download model; in a vertical wake it gives the edge loads scaled by q.
+//! hover download model: in a vertical wake the fuselage hands over to its vertical-flow model
+//! ([`crate::airframe::fuselage`]).
 
 use crate::airframe::flow::LocalFlow;
 use crate::airframe::polynomial::SeparablePolynomial;
