@@ -335,3 +335,35 @@ fn vertical_flow_is_smooth_with_incidence() {
         }
     }
 }
+
+/// The crossflow principle (Padfield, *Helicopter Flight Dynamics*, 2nd ed. 2007, §3.2.5:
+/// the tailplane's forces from ½ρ(u² + w²), the fin's from ½ρ(u² + v²)): only the velocity
+/// normal to a surface's span loads it. The §10.1 tail at α = 4°, β = 20°, 50 m/s: lift and
+/// drag from the (u, w) components alone, q_n = ½ρ(u² + w²), α_n = atan2(w, u), C_L = a α_n,
+/// C_D = C_D0 + C_L²/(π AR), no side force (10⁻⁹ relative: the same formulas by hand). A fin
+/// in a purely spanwise (vertical) stream, the hover wake's, carries nothing.
+#[test]
+fn only_the_velocity_normal_to_the_span_loads_a_surface() {
+    let tail = handbook_tail(0.0);
+    let air = air(1.225);
+    let state = flying(50.0, 4.0 * DEG, 20.0 * DEG);
+    let f = tail.evaluate(&input(&state, &air, None)).wrench.force_n;
+    let v = state.velocity_body_m_s;
+    let q_s = 0.5 * 1.225 * (v.x * v.x + v.z * v.z) * 21.4 * FT * FT;
+    let alpha = v.z.atan2(v.x);
+    let c_l = 3.81 * alpha;
+    let (lift, drag) = (q_s * c_l, q_s * (0.01 + c_l * c_l / (PI * 4.23)));
+    let want = Vector3::new(
+        lift * alpha.sin() - drag * alpha.cos(),
+        0.0,
+        -(lift * alpha.cos() + drag * alpha.sin()),
+    );
+    assert!((f - want).norm() < 1e-9 * q_s, "{f:?} against {want:?}");
+
+    let mut fin = handbook_tail(0.0);
+    fin.orientation = helidyn::airframe::SurfaceOrientation::Vertical;
+    let mut rising = RigidBodyState::at_rest();
+    rising.velocity_body_m_s = Vector3::new(0.0, 0.0, -10.0);
+    let f = fin.evaluate(&input(&rising, &air, None)).wrench.force_n;
+    assert_eq!(f, Vector3::zeros());
+}

@@ -167,7 +167,7 @@ fn check_hover(file: &str, rotor: &Rotor) -> f64 {
 }
 
 /// The BO-105's hingeless rotor (M_q/I_yy −3.9 /s) keeps heave apart from pitch, so the
-/// coupled system has a real heave root, Z_w/m to within the coupling (1 %).
+/// coupled system has a real heave root: Z_w/m moved by the heave-yaw coupling.
 #[test]
 fn bo105_hover() {
     // bo105.toml: R 4.91 m, Ω 44.4 rad/s, 4 × 0.27 m chord, a 6.113, B 0.97, x_r 0.1;
@@ -195,11 +195,34 @@ fn bo105_hover() {
         .filter(|m| m.kind == ModeKind::Heave)
         .map(|m| m.real_per_s)
         .collect();
-    println!("  heave root {heave:?} against Z_w/m {z_w:.4}");
-    assert_eq!(heave.len(), 1, "{heave:?}");
+    // The one coupling that moves it: heave changes the rotor torque, so the yaw equation
+    // sees w (N_w), and a yaw rate changes the blades' speed through the air, Ω ∓ r, so the
+    // thrust: Z_r/m ≈ 2g/Ω = 0.442 m/s² per rad/s for the BO-105 (printed: 0.437).
+    // First-order perturbation of the heave-yaw pair [[Z_w, Z_r], [N_w, N_r]]:
+    // λ ≈ Z_w + Z_r N_w / (Z_w − N_r). About 2.5 % here: the fin carries no yaw damping in
+    // the vertical wake (crossflow), so N_r is mostly the tail rotor's.
+    let a = &lin.system.a;
+    let index = |name: &str| lin.system.state_index(name).unwrap();
+    let (w, r) = (index("w"), index("r"));
+    let (z_r, n_w, n_r) = (a[(w, r)], a[(r, w)], a[(r, r)]);
+    let coupled = z_w + z_r * n_w / (z_w - n_r);
+    println!(
+        "  heave root {heave:?} against Z_w/m {z_w:.4}, with the yaw coupling {coupled:.4} \
+         (Z_r {z_r:.4}, N_w {n_w:.4}, N_r {n_r:.4})"
+    );
+    // ΔT/T = 2Δ(ΩR)/(ΩR) at fixed pitch and inflow ratio (momentum theory); the tail rotor
+    // and the airframe add their own Z_r: 3 %.
+    let omega_rad_s = 44.4;
     assert!(
-        (heave[0] / z_w - 1.0).abs() < 0.01,
-        "{heave:?} against {z_w}"
+        (z_r / (2.0 * G / omega_rad_s) - 1.0).abs() < 0.03,
+        "Z_r/m {z_r} against 2g/Ω {}",
+        2.0 * G / omega_rad_s
+    );
+    assert_eq!(heave.len(), 1, "{heave:?}");
+    // The rest of the coupling (roll, pitch) is second order: 1 %.
+    assert!(
+        (heave[0] / coupled - 1.0).abs() < 0.01,
+        "{heave:?} against {coupled}"
     );
 }
 

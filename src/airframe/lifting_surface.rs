@@ -30,8 +30,13 @@
 //! differ from them at second order otherwise (the handbook keeps the fin lift horizontal).
 //!
 //! Loads are applied at the surface's aerodynamic centre; its own pitching moment (zero for a
-//! symmetric section) is not modelled. The dynamic pressure is the local one, q = ½ρ|V|², with
-//! the body rates in V (so the tail provides pitch and yaw damping by itself).
+//! symmetric section) is not modelled. Only the velocity normal to the span loads the surface
+//! (the crossflow principle; Padfield, *Helicopter Flight Dynamics*, 2nd ed. 2007, §3.2.5,
+//! builds the tailplane's forces on ½ρ(u² + w²) and the fin's on ½ρ(u² + v²)): the spanwise
+//! component (y_s) is dropped before α_s and q = ½ρ(u_s² + w_s²) are formed, with the body
+//! rates in the velocity (so the tail provides pitch and yaw damping by itself). In forward
+//! flight this changes the fin's q by the square of its small vertical flow; in the vertical
+//! wake of hover it keeps the fin from making a side force out of the flow along its span.
 
 use crate::airframe::downwash::Downwash;
 use crate::airframe::flow::LocalFlow;
@@ -107,8 +112,10 @@ impl LiftingSurface {
         let rho = input.air.density_kg_m3;
         let remote = input.relative_wind_at(self.position_m);
         let local = remote + self.downwash.velocity_body_m_s(input.rotor_wake.as_ref());
-        let flow = LocalFlow::from_relative_wind(to_surface * local, rho);
-        let undisturbed = LocalFlow::from_relative_wind(to_surface * remote, rho);
+        // Crossflow: only the velocity normal to the span (y_s) loads the surface.
+        let normal_to_span = |v: Vector3<f64>| Vector3::new(v.x, 0.0, v.z);
+        let flow = LocalFlow::from_relative_wind(normal_to_span(to_surface * local), rho);
+        let undisturbed = LocalFlow::from_relative_wind(normal_to_span(to_surface * remote), rho);
 
         let angle_of_attack_rad = flow.alpha_rad;
         let c = self.lift_curve.coefficients(angle_of_attack_rad);
