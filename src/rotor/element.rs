@@ -43,6 +43,10 @@ pub(crate) struct Conditions {
     pub lat_cyclic_rad: f64,
     pub tan_delta3: f64,
     pub model: SectionModel,
+    /// [`super::RotorData::radial_flow`].
+    pub radial_flow: bool,
+    /// [`super::RotorData::hub_loads`] is [`super::HubLoads::Aerodynamic`].
+    pub aerodynamic_hub_loads: bool,
     /// Induced velocity v₀ + (r/R)(v_s sin ψ + v_c cos ψ), positive down, m/s.
     pub inflow_m_s: [f64; 3],
 }
@@ -131,6 +135,13 @@ pub(crate) fn integrate_span(
     let (dvn_db, w_n, dwn_db) = match model {
         SectionModel::Exact => (-v.dot(&br), w.dot(&n), -w.dot(&br)),
         SectionModel::SmallAngle => (-v.dot(&er), -w_z, 0.0),
+    };
+    // Without radial flow (RTVIB eq. 6) the free stream enters U_P through the hub-plane
+    // normal's share of n only: V·(−cos β e_z), ∂/∂β = V_z sin β (small-angle: −V_z, 0).
+    let (v_n, dvn_db) = if cond.radial_flow {
+        (v_n, dvn_db)
+    } else {
+        (-v.z * cb, -v.z * dcb)
     };
     let pitch_az =
         cond.collective_rad - cond.lat_cyclic_rad * cos_psi - cond.lon_cyclic_rad * sin_psi
@@ -231,6 +242,11 @@ pub(crate) fn integrate_span(
 /// `centrifugal_correction` = (ΔM, ΔS_β) is added to the blade's mass and first moment in its
 /// centrifugal force Ω²(e M + S_β cos β) e_r only (zero for the physical rotor; see
 /// [`super::RotorData::mass_imbalance`]).
+///
+/// With `cond.aerodynamic_hub_loads` (RTVIB's hub loads, [`super::HubLoads::Aerodynamic`])
+/// the inertial force and moment are left out: the force is the aerodynamic one plus
+/// Ω²(e ΔM + ΔS_β cos β) e_r, the moment e e_r × force plus the aerodynamic hinge moment with
+/// its flap component replaced by the spring's (and the torsion spring's).
 pub(crate) fn hub_load(
     blade: &Blade,
     cond: &Conditions,
@@ -278,8 +294,15 @@ pub(crate) fn hub_load(
         blade.flap_inertia_kg_m2,
     );
     let [dm, ds] = centrifugal_correction;
-    let force_inertia = -(acc0 * m + acc1 * s1) + er * (omega * omega * (e * dm + cb * ds));
-    let moment_hinge_inertia = -br.cross(&(acc0 * s1 + acc1 * i2));
+    let imbalance = er * (omega * omega * (e * dm + cb * ds));
+    let (force_inertia, moment_hinge_inertia) = if cond.aerodynamic_hub_loads {
+        (imbalance, Vector3::zeros())
+    } else {
+        (
+            -(acc0 * m + acc1 * s1) + imbalance,
+            -br.cross(&(acc0 * s1 + acc1 * i2)),
+        )
+    };
 
     let hinge_axis = -et;
     let moment_hinge = moment_hinge_aero + moment_hinge_inertia;

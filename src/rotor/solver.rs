@@ -19,7 +19,9 @@
 //! evaluation depends on its input only.
 
 use super::blade::Blade;
-use super::data::{MAX_DISTINCT_BLADES, Orientation, Rotation, RotorData, SectionModel};
+use super::data::{
+    HubLoads, MAX_DISTINCT_BLADES, Orientation, Rotation, RotorData, SectionModel, TorsionDynamics,
+};
 use super::element::{Conditions, Flap, SpanSums, Station, hub_load, integrate_span};
 use super::inflow::{
     InflowDistribution, InflowForcing, ground_effect_factor, momentum_residual,
@@ -79,7 +81,9 @@ struct DistinctBlade {
     multiplicity: usize,
     stations: Vec<Station>,
     /// (ΔM, ΔS_β) added to the blade's own in its centrifugal force: zero with
-    /// [`RotorData::mass_imbalance`], the rotor mean minus its own without.
+    /// [`RotorData::mass_imbalance`], the rotor mean minus its own without. With
+    /// [`HubLoads::Aerodynamic`] (no inertial loads at all) it is the whole centrifugal mass
+    /// that reaches the hub instead: its own minus the mean with the imbalance, zero without.
     centrifugal_correction: [f64; 2],
 }
 
@@ -136,7 +140,9 @@ impl Rotor {
                 });
             }
         }
-        if !data.mass_imbalance {
+        let aerodynamic = data.hub_loads == HubLoads::Aerodynamic;
+        if data.mass_imbalance == aerodynamic {
+            let sign = if aerodynamic { -1.0 } else { 1.0 };
             let n = data.blades.len() as f64;
             let mean_mass = data.blades.iter().map(|b| b.mass_kg).sum::<f64>() / n;
             let mean_first = data
@@ -147,8 +153,8 @@ impl Rotor {
                 / n;
             for d in &mut distinct {
                 d.centrifugal_correction = [
-                    mean_mass - d.blade.mass_kg,
-                    mean_first - d.blade.flap_first_moment_kg_m,
+                    sign * (mean_mass - d.blade.mass_kg),
+                    sign * (mean_first - d.blade.flap_first_moment_kg_m),
                 ];
             }
         }
@@ -334,6 +340,8 @@ impl Rotor {
             lat_cyclic_rad: m * controls.lat_cyclic_rad,
             tan_delta3: self.data.delta3_rad.tan(),
             model: self.data.section_model,
+            radial_flow: self.data.radial_flow,
+            aerodynamic_hub_loads: self.data.hub_loads == HubLoads::Aerodynamic,
             inflow_m_s: [0.0; 3],
         };
         let mu = (v.x * v.x + v.y * v.y).sqrt() / tip_speed;
@@ -688,12 +696,16 @@ impl Rotor {
         }
         let nu = if let Some(t) = torsion {
             // I_θ θ̈_e + K_θ θ_e = M_ea: harmonic h contributes (K_θ − h²Ω²I_θ) on the
-            // diagonal (no structural damping is given, RTVIB A-2).
+            // diagonal (no structural damping is given, RTVIB A-2); quasi-static, K_θ.
             let i_t = t.pitch_inertia_kg_m2;
             let k_t = t.stiffness_nm_per_rad(omega);
+            let inertia = match self.data.torsion_dynamics {
+                TorsionDynamics::Dynamic => i_t,
+                TorsionDynamics::QuasiStatic => 0.0,
+            };
             for c in 0..nc {
                 let h = c.div_ceil(2);
-                let diag = k_t - (h * h) as f64 * omega * omega * i_t;
+                let diag = k_t - (h * h) as f64 * omega * omega * inertia;
                 out.residual[nc + c] += diag * flap.torsion[c];
                 out.jacobian[nc + c][nc + c] += diag;
             }

@@ -42,8 +42,8 @@ pub use quantities::{RotationalDamping, RotationalStiffness};
 
 use super::components::{MainRotor, TailRotor};
 use super::data::{
-    GroundEffect, Orientation, Quadrature, Rotation, RotorData, SectionModel, SolverSettings,
-    ThrustSide,
+    GroundEffect, HubLoads, Orientation, Quadrature, Rotation, RotorData, SectionModel,
+    SolverSettings, ThrustSide, TorsionDynamics,
 };
 use crate::airframe::Downwash;
 use crate::airframe::spec::DownwashSpec;
@@ -92,6 +92,26 @@ pub enum SectionModelSpec {
     Exact,
     /// The classical linearised section (verification against closed forms).
     SmallAngle,
+}
+
+/// Which blade loads reach the hub ([`crate::rotor::HubLoads`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HubLoadsSpec {
+    /// Aerodynamic plus inertial root loads (default).
+    AerodynamicAndInertial,
+    /// The aerodynamic force alone at the hinge: RTVIB's (seed 001 eq. 24), for comparisons.
+    Aerodynamic,
+}
+
+/// The torsion equation ([`crate::rotor::TorsionDynamics`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TorsionDynamicsSpec {
+    /// With the blade's pitch inertia (default).
+    Dynamic,
+    /// Without it (K_θ θ_e = M_ea), for comparisons with RTVIB.
+    QuasiStatic,
 }
 
 /// Quadrature point counts; any left out take the rotor kind's default.
@@ -172,6 +192,15 @@ pub struct RotorSpec {
     pub inflow: Option<InflowSpec>,
     #[serde(default)]
     pub section_model: Option<SectionModelSpec>,
+    /// Main rotor: `false` drops the radial-flow term from U_P (RTVIB's eq. 6); default true.
+    #[serde(default)]
+    pub radial_flow: Option<bool>,
+    /// Main rotor: `"aerodynamic"` for RTVIB's hub loads; default `"aerodynamic_and_inertial"`.
+    #[serde(default)]
+    pub hub_loads: Option<HubLoadsSpec>,
+    /// Main rotor: `"quasi_static"` torsion for RTVIB comparisons; default `"dynamic"`.
+    #[serde(default)]
+    pub torsion_dynamics: Option<TorsionDynamicsSpec>,
     #[serde(default)]
     pub quadrature: Option<QuadratureSpec>,
     #[serde(default)]
@@ -390,6 +419,17 @@ impl RotorSpec {
                 ground_down_m: -g.ground_elevation.si(),
             }),
             mass_imbalance: true,
+            radial_flow: self.radial_flow.unwrap_or(true),
+            hub_loads: match self.hub_loads {
+                None | Some(HubLoadsSpec::AerodynamicAndInertial) => {
+                    HubLoads::AerodynamicAndInertial
+                }
+                Some(HubLoadsSpec::Aerodynamic) => HubLoads::Aerodynamic,
+            },
+            torsion_dynamics: match self.torsion_dynamics {
+                None | Some(TorsionDynamicsSpec::Dynamic) => TorsionDynamics::Dynamic,
+                Some(TorsionDynamicsSpec::QuasiStatic) => TorsionDynamics::QuasiStatic,
+            },
         })
     }
 
@@ -405,6 +445,9 @@ impl RotorSpec {
                 ("shaft_tilt", self.shaft_tilt.is_some()),
                 ("shaft_lateral_tilt", self.shaft_lateral_tilt.is_some()),
                 ("inflow", self.inflow.is_some()),
+                ("radial_flow", self.radial_flow.is_some()),
+                ("hub_loads", self.hub_loads.is_some()),
+                ("torsion_dynamics", self.torsion_dynamics.is_some()),
             ],
         };
         if let Some((key, _)) = misplaced.iter().find(|(_, given)| *given) {
