@@ -156,9 +156,13 @@ fn undamaged_rtvib_compatible_rotor_against_rtvib_a4() {
     assert!(solution.converged);
 
     // Thrust and downwash. RTVIB's N·TH = FV/cos(GA + PI) = 15 948.81/cos 11.32° = 16 266 lb
-    // (A-4 L1271). Ours at its controls is 3.4 % less. RTVIB says neither where its collective
-    // is measured nor how its twist input enters (its eq. 7 has no twist, notes/rtvib.md §10
-    // item 6); with wash-out from the shaft axis, 5 % covers a collective difference of 0.2°.
+    // (A-4 L1271). The scenario's collective, 37.49°, is the one that gives it at RTVIB's
+    // attitude and cyclic: RTVIB's trim output, not its procedure (its horizontal balance
+    // cannot be redone: T sin 11.32° = 3190 lb against a flat-plate drag of 5220 lb, so it
+    // must hold an H-force RTVIB does not print). 0.5 % is the thrust change of 0.01° of
+    // collective, the precision the scenario gives it to. RTVIB's own TO is 38.57°; it says
+    // neither where it is measured nor how its twist enters (its eq. 7 has none, notes/rtvib.md
+    // §10 item 6): our twist runs from the shaft axis, so 1.1° apart is within that.
     let thrust_lb = solution.thrust_n / LBF_N;
     let rtvib_thrust_lb = 15_948.81 / (11.32f64).to_radians().cos();
     let eq15 = (solution.thrust_n / (2.0 * density * disc_m2)).sqrt();
@@ -167,69 +171,218 @@ fn undamaged_rtvib_compatible_rotor_against_rtvib_a4() {
         "thrust {thrust_lb:.0} lb (RTVIB {rtvib_thrust_lb:.0}); downwash {vi_ft_s:.2} ft/s, its eq. (15) {:.2} ft/s (RTVIB prints 49.71, which its own inputs do not give: 43.3, notes §10 item 5)",
         eq15 / FT_M
     );
-    assert!((thrust_lb - rtvib_thrust_lb).abs() < 0.05 * rtvib_thrust_lb);
+    assert!((thrust_lb - rtvib_thrust_lb).abs() < 0.005 * rtvib_thrust_lb);
     // Its eq. (15) is what the hover-momentum option solves, to the Newton tolerance (1e-6 on
     // λ_i: 0.7 mm/s of 13 m/s).
     assert!((solution.induced_velocity_m_s - eq15).abs() < 1e-4 * eq15);
-    // The notes' 43.3 ft/s is eq. (15) with RTVIB's thrust; ours has 3.4 % less, √ of it.
-    assert!((vi_ft_s - 43.3).abs() < 0.02 * 43.3);
+    // The notes' 43.3 ft/s is eq. (15) with RTVIB's thrust.
+    assert!((vi_ft_s - 43.3).abs() < 0.005 * 43.3);
 
+    // The 4/rev loads as cosine and sine coefficients in RTVIB's axes (A-4, notes §6.2, §6.4):
+    // vertical force up, rolling moment M_x, pitching moment about RTVIB's y, which points left
+    // (tests/rtvib_cockpit.rs), so −M_y of our rotor frame.
+    let rtvib = [[-212.70, 5.87], [2485.99, -1014.56], [1083.36, 2611.93]];
+    let ours = [
+        [four[0][0] / LBF_N, four[0][1] / LBF_N],
+        [four[1][0] / FT_LB_NM, four[1][1] / FT_LB_NM],
+        [-four[2][0] / FT_LB_NM, -four[2][1] / FT_LB_NM],
+    ];
     let amp = |a: [f64; 2]| a[0].hypot(a[1]);
-    let (fz_lb, mx_ftlb, my_ftlb) = (
-        amp(four[0]) / LBF_N,
-        amp(four[1]) / FT_LB_NM,
-        amp(four[2]) / FT_LB_NM,
-    );
-    let rtvib_fz = 212.70f64.hypot(5.87);
-    let rtvib_mx = 2485.99f64.hypot(1014.56);
-    let rtvib_my = 1083.36f64.hypot(2611.93);
+    let phase_deg = |a: [f64; 2]| a[1].atan2(a[0]).to_degrees();
     let rule_g = (rule[0].norm_squared() + rule[1].norm_squared()).sqrt() / G0_M_S2;
     let full_g = vibration.resultant_g(4);
-    println!("4/rev amplitude               ours      RTVIB (A-4)   ratio");
+    println!("4/rev                   ours: cos      sin   |amp|  phase  RTVIB (A-4): cos      sin   |amp|  phase  ratio");
+    for (name, (o, r)) in ["vertical force lb", "rolling moment ft·lb", "pitching moment ft·lb"]
+        .iter()
+        .zip(ours.iter().zip(&rtvib))
+    {
+        println!(
+            "{name:<22} {:9.1} {:8.1} {:7.1} {:6.1}°     {:9.1} {:8.1} {:7.1} {:6.1}°  {:.3}",
+            o[0],
+            o[1],
+            amp(*o),
+            phase_deg(*o),
+            r[0],
+            r[1],
+            amp(*r),
+            phase_deg(*r),
+            amp(*o) / amp(*r)
+        );
+    }
     println!(
-        "vertical shear lb          {fz_lb:8.1}  {rtvib_fz:9.1}     {:.2}",
-        fz_lb / rtvib_fz
-    );
-    println!(
-        "rolling moment ft·lb       {mx_ftlb:8.0}  {rtvib_mx:9.0}     {:.2}",
-        mx_ftlb / rtvib_mx
-    );
-    println!(
-        "pitching moment ft·lb      {my_ftlb:8.0}  {rtvib_my:9.0}     {:.2}",
-        my_ftlb / rtvib_my
-    );
-    println!(
-        "cockpit, RTVIB's rule g    {rule_g:8.4}  {:9.4}     {:.2}",
+        "cockpit, RTVIB's rule g    {rule_g:8.4}  {:9.4}     {:.3}",
         0.0727,
         rule_g / 0.0727
     );
     println!(
-        "cockpit, full transfer g   {full_g:8.4}  {:9.4}     {:.2}",
+        "cockpit, full transfer g   {full_g:8.4}  {:9.4}     {:.3}",
         0.0727,
         full_g / 0.0727
     );
 
-    // Tolerances, and why they are loose. The 4/rev loads are what is left after four blades'
-    // loads cancel, so they move with every detail of the blade model, and RTVIB leaves
-    // several out or does not state them: its eq. (6) has no radial-flow term (μβ cos ψ), its
-    // eq. (24) F is the aerodynamic shaft force alone while our hub shear is that minus the
-    // blade's flap inertia S_β β̈, its twist is not in its eq. (7), and it gives no equation
-    // for its hub moments (ours are what an offset hinge passes, e × shear plus the lag-axis
-    // moments; an ∫ r dF moment of a hingeless reading would be about 0.75 R/e = 11 times
-    // more). The full transfer adds the heave, the in-plane forces at the hub's 63 in height
-    // and the 4/rev torque, which RTVIB's rule leaves out. Measured: shear 0.69, moments 0.39
-    // and 0.25 of RTVIB's, cockpit 0.51 (its rule) and 1.29 (full transfer) of its level. The
-    // assertions hold the order of magnitude only: shear and cockpit within a factor 2, the
-    // moments between 1/5 and 1 of RTVIB's — RTVIB's hub moments are not reproduced.
-    assert!((0.5..2.0).contains(&(fz_lb / rtvib_fz)));
-    assert!((0.2..1.0).contains(&(mx_ftlb / rtvib_mx)));
-    assert!((0.2..1.0).contains(&(my_ftlb / rtvib_my)));
-    assert!((0.5..2.0).contains(&(rule_g / 0.0727)));
-    assert!((0.5..2.0).contains(&(full_g / 0.0727)));
+    // What reproduces RTVIB's 4/rev loads (the options of uh60a-rtvib.toml; measured with
+    // each switched back to the physics at RTVIB's thrust, amplitudes over RTVIB's):
+    // * hub loads = the aerodynamic force alone at the hinge (RTVIB's eq. 24 F; it derives no
+    //   inertial blade load). With the flap inertia −S_β β̈ in the shear — what an articulated
+    //   blade passes — the higher harmonics of the aerodynamic force are mostly cancelled by
+    //   the inertial ones (for harmonics well above the flap frequency the flap equation gives
+    //   S_β β̈ ≈ −(S_β/I_β) ∫r dF, and S_β r_F/I_β ≈ 1 for r_F near 3R/4): force 0.09, moments
+    //   0.2-0.3 of RTVIB's;
+    // * torsion without its inertia: RTVIB gives no torsion equation (L317), and with the
+    //   pitch inertia its ν_θ = 3.728 sits 7 % below 4/rev, where the 4/rev elastic pitch is
+    //   amplified 1/|1 − (4/3.728)²| = 6.6 times and the 4/rev force becomes 13 × RTVIB's. The
+    //   harmonic balance as RTVIB prints it, (K − Ω²I) at every harmonic (eqs. 37-42 lack i²),
+    //   is the other non-resonant reading: force 0.98, moments 1.03, 1.02;
+    // * no radial flow (RTVIB eqs. 6, 14): with it the moments are 0.76 and 0.76, the force 1.33.
+    // (`each_rtvib_option_moves_the_4_per_rev_loads` checks these.)
+    // Tolerance: 10 % on each amplitude. RTVIB does not give its lift slope (5.73 /rad
+    // assumed), its torsion equation (the two non-resonant readings above differ by 6 % on
+    // the force), the sense of its twist, or its U (its printed 49.71 ft/s instead of eq. 15's
+    // 43.3 changes the amplitudes by 1 %).
+    for (o, r) in ours.iter().zip(&rtvib) {
+        assert!((amp(*o) / amp(*r) - 1.0).abs() < 0.10);
+    }
+    // Phases: the moments' are within 12° of RTVIB's (a 4/rev phase is 4 × the azimuth error,
+    // so 3° of azimuth). The vertical force's is 176° away: its sign is opposite to RTVIB's,
+    // which no axis convention explains together with the moments' signs; it is printed,
+    // not asserted (RTVIB's eq. 24 as printed has β_ic and β_is swapped in its last two
+    // lines, notes §2.3, which would change exactly the cross-coupled terms that make F_4).
+    for (o, r) in ours[1..].iter().zip(&rtvib[1..]) {
+        let d = (phase_deg(*o) - phase_deg(*r) + 540.0) % 360.0 - 180.0;
+        assert!(d.abs() < 12.0, "{d}");
+    }
+    // The cockpit through RTVIB's rule, from our hub loads: its level to the loads' 10 %. The
+    // full transfer adds the heave, the in-plane forces at the hub's 63 in height and the
+    // 4/rev torque, which RTVIB's rule leaves out (tests/rtvib_cockpit.rs): printed, and held
+    // to a factor 1.5, the size of those terms (0.067 g with heave alone from RTVIB's loads).
+    assert!((rule_g / 0.0727 - 1.0).abs() < 0.10);
+    assert!((1.0 / 1.5..1.5).contains(&(full_g / 0.0727)));
     // Undamaged: nothing but the 4/rev family (8/rev is the next) reaches the cockpit.
     for n in [1, 2, 3, 5, 6, 7] {
         assert!(vibration.resultant_g(n) < 1e-9 * full_g);
     }
+}
+
+/// The RTVIB scenario on the RTVIB aircraft file with `edits` (text, replacement) applied.
+fn rtvib_variant(dir: &Path, edits: &[(&str, &str)]) -> Scenario {
+    let mut aircraft =
+        std::fs::read_to_string(root().join("scenarios/aircraft/uh60a-rtvib.toml")).unwrap();
+    for (from, to) in edits {
+        assert!(aircraft.contains(from), "{from}");
+        aircraft = aircraft.replace(from, to);
+    }
+    let path = dir.join("variant-aircraft.toml");
+    std::fs::write(&path, aircraft).unwrap();
+    let text = std::fs::read_to_string(root().join("scenarios/uh60a-rtvib-tip-loss-48.toml"))
+        .unwrap()
+        .replace(
+            "aircraft = \"aircraft/uh60a-rtvib.toml\"",
+            &format!("aircraft = {:?}", path.display().to_string()),
+        )
+        .replace("[[damage]]\nblade = 1\ntip_loss = 0.48\n", "");
+    let path = dir.join("variant.toml");
+    std::fs::write(&path, text).unwrap();
+    Scenario::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// 4/rev amplitudes (vertical force lb, rolling and pitching moments ft·lb) over RTVIB's, with
+/// the collective set (secant) so that the thrust is RTVIB's 16 266 lb.
+fn four_rev_ratios_at_rtvib_thrust(s: &Scenario) -> [f64; 3] {
+    let main = s
+        .model
+        .components
+        .iter()
+        .find_map(|c| c.as_main_rotor())
+        .unwrap();
+    let air = helidyn::atmosphere::isa(-s.initial_state.position_ned_m.z, s.temperature).unwrap();
+    let target_n = 15_948.81 / (11.32f64).to_radians().cos() * LBF_N;
+    let solve = |collective_rad: f64| {
+        let mut controls = s.controls;
+        controls.collective_rad = collective_rad;
+        let input = ComponentInput {
+            time_s: 0.0,
+            state: &s.initial_state,
+            controls: &controls,
+            air: &air,
+            wind_ned_m_s: Vector3::zeros(),
+            rotor_wake: None,
+            states: &s.initial_component_states,
+        };
+        main.solution(&input)
+    };
+    let (mut c0, mut c1) = (s.controls.collective_rad, s.controls.collective_rad - 0.02);
+    let (mut f0, mut f1) = (solve(c0).thrust_n - target_n, solve(c1).thrust_n - target_n);
+    for _ in 0..20 {
+        if f1.abs() < 1.0 {
+            break;
+        }
+        let c2 = c1 - f1 * (c1 - c0) / (f1 - f0);
+        (c0, f0) = (c1, f1);
+        c1 = c2;
+        f1 = solve(c1).thrust_n - target_n;
+    }
+    let solution = solve(c1);
+    assert!(solution.converged && f1.abs() < 1.0);
+    let n = 240;
+    let mut four = [[0.0; 2]; 3];
+    for k in 0..n {
+        let psi = TAU * k as f64 / n as f64;
+        let h = main.rotor().hub_load_at(&solution, psi);
+        let (sn, c) = (4.0 * psi).sin_cos();
+        for (acc, v) in four
+            .iter_mut()
+            .zip([-h.force_n.z, h.moment_nm.x, h.moment_nm.y])
+        {
+            acc[0] += 2.0 / n as f64 * v * c;
+            acc[1] += 2.0 / n as f64 * v * sn;
+        }
+    }
+    let amp = |a: [f64; 2]| a[0].hypot(a[1]);
+    [
+        amp(four[0]) / LBF_N / 212.70f64.hypot(5.87),
+        amp(four[1]) / FT_LB_NM / 2485.99f64.hypot(1014.56),
+        amp(four[2]) / FT_LB_NM / 1083.36f64.hypot(2611.93),
+    ]
+}
+
+/// Why RTVIB's 4/rev hub loads need each RTVIB option of uh60a-rtvib.toml: with one switched
+/// back to the physics (at RTVIB's thrust, the collective re-set) they move away from A-4 by
+/// more than the 10 % the undamaged test allows. The bounds are half-way (on a log scale)
+/// between that 10 % and what the variant gives, so each line fails if its finding is wrong.
+#[test]
+fn each_rtvib_option_moves_the_4_per_rev_loads() {
+    let dir = tempfile::tempdir().unwrap();
+    let shipped = four_rev_ratios_at_rtvib_thrust(&rtvib_variant(dir.path(), &[]));
+    let inertial = four_rev_ratios_at_rtvib_thrust(&rtvib_variant(
+        dir.path(),
+        &[("hub_loads = \"aerodynamic\"", "hub_loads = \"aerodynamic_and_inertial\"")],
+    ));
+    let dynamic_torsion = four_rev_ratios_at_rtvib_thrust(&rtvib_variant(
+        dir.path(),
+        &[("torsion_dynamics = \"quasi_static\"", "torsion_dynamics = \"dynamic\"")],
+    ));
+    let radial_flow = four_rev_ratios_at_rtvib_thrust(&rtvib_variant(
+        dir.path(),
+        &[("radial_flow = false", "radial_flow = true")],
+    ));
+    println!("4/rev amplitude / RTVIB's: vertical force, rolling moment, pitching moment");
+    for (name, r) in [
+        ("shipped RTVIB options", shipped),
+        ("inertial hub loads", inertial),
+        ("dynamic torsion", dynamic_torsion),
+        ("radial flow", radial_flow),
+    ] {
+        println!("{name:<24} {:7.3} {:7.3} {:7.3}", r[0], r[1], r[2]);
+    }
+    for r in shipped {
+        assert!((r - 1.0).abs() < 0.10);
+    }
+    // The flap inertia cancels most of the higher-harmonic aerodynamic force.
+    assert!(inertial[0] < 0.28 && inertial[1] < 0.46 && inertial[2] < 0.50);
+    // The torsion resonance near 4/rev multiplies the 4/rev force.
+    assert!(dynamic_torsion[0] > 3.8);
+    // Radial flow takes a quarter off the moments.
+    assert!(radial_flow[1] < 0.83 && radial_flow[2] < 0.83);
 }
 
 #[test]
@@ -272,37 +425,99 @@ fn tip_loss_sweep_rtvib_compatible_and_full_physics() {
         );
         rtvib_one.push(a.resultant_g(1));
         if step > 0 {
-            // 2/rev … 5/rev are below 1/rev once there is damage, in both modes (RTVIB L331:
-            // "reduced amounts of 2/REV, 3/REV, 4/REV, and 5/REV"), and 2/rev, 3/rev, 5/rev
-            // are there (all harmonics pass, L471).
+            // 2/rev, 3/rev, 5/rev are there once there is damage (all harmonics pass, L471);
+            // with full physics 2/rev … 5/rev are below 1/rev (RTVIB L331: "reduced amounts of
+            // 2/REV, 3/REV, 4/REV, and 5/REV") — in RTVIB-compatible mode 2/rev is not.
             for n in [2, 3, 5] {
-                assert!(
-                    a.resultant_g(n) < a.resultant_g(1) && a.resultant_g(n) > 0.0,
-                    "{f} {n}"
-                );
+                assert!(a.resultant_g(n) > 0.0, "{f} {n}");
                 assert!(
                     c.resultant_g(n) < c.resultant_g(1) && c.resultant_g(n) > 0.0,
                     "{f} {n}"
                 );
             }
+            // The imbalance switch adds, at the c.g., exactly the in-plane centrifugal force
+            // Ω²(e ΔM + ΔS_β) of the damaged blade's lost mass over the aircraft mass (the
+            // small-angle section has cos β = 1; the switch leaves the flapping alone), to
+            // round-off.
+            let (ha, hb) = (
+                table(&rtvib, f, Vector3::zeros()),
+                table(&rtvib_imbalance, f, Vector3::zeros()),
+            );
+            let (ha, hb) = (ha.harmonic(1), hb.harmonic(1));
+            // The rotor-frame x amplitude: body x and z share it through the 3° shaft tilt.
+            let diff_g = (hb.cos_g.x - ha.cos_g.x)
+                .hypot(hb.cos_g.z - ha.cos_g.z)
+                .hypot((hb.sin_g.x - ha.sin_g.x).hypot(hb.sin_g.z - ha.sin_g.z));
+            let blade = with_input(&rtvib, 0.0, |m, _| {
+                m.components.iter().find_map(|c| c.as_main_rotor()).unwrap().rotor().data().blades[0].clone()
+            });
+            let lost = helidyn::damage::tip_loss(&blade, f);
+            let omega: f64 = 258.0 * TAU / 60.0;
+            // The switch compares each blade with the rotor mean: the damaged blade's share of
+            // the difference is (N − 1)/N of its loss, the others' 1/N each, which add up to
+            // the whole loss in phase with the damaged blade.
+            let expected_g = omega.powi(2)
+                * (blade.hinge_offset_m * (blade.mass_kg - lost.mass_kg)
+                    + blade.flap_first_moment_kg_m
+                    - lost.flap_first_moment_kg_m)
+                / rtvib.model.mass.mass_kg
+                / G0_M_S2;
+            assert!((diff_g - expected_g).abs() < 1e-6 * expected_g, "{f}: {diff_g} {expected_g}");
         }
         if step >= 5 {
-            // From 10 % loss on the damage harmonics dominate the undamaged 4/rev (L378: "the
-            // 1/REV, 2/REV, and 3/REV vibrations are all higher than the ambient 4/REV").
-            assert!(a.resultant_g(1) > a.resultant_g(4) && c.resultant_g(1) > c.resultant_g(4));
+            // From 10 % loss on the damage harmonics dominate the undamaged 4/rev with full
+            // physics (L378: "the 1/REV, 2/REV, and 3/REV vibrations are all higher than the
+            // ambient 4/REV"); in RTVIB-compatible mode only from 32 % on.
+            assert!(c.resultant_g(1) > c.resultant_g(4));
         }
     }
-    // RTVIB-compatible mode: the 1/rev level rises with the loss up to 40 % and is 0.85 g at
-    // 48 % — not RTVIB's "2 Gs". With the centrifugal imbalance it is 5.5 g, and through
-    // RTVIB's transfer rule (moments only) 0.16 g: no consistent reading of RTVIB's model
-    // that we can build gives its 2 g (see the centrifugal test below for the imbalance
-    // alone). The assertion holds the order of magnitude (a factor 3 of 2 g) and the rise.
-    for w in rtvib_one[..=20].windows(2) {
+    for w in rtvib_one.windows(2) {
         assert!(w[1] > w[0]);
     }
+    // RTVIB-compatible mode at 48 %: its 1/rev is the lost lift's. The damaged blade carries
+    // a mean shaft force F̄ₐ below the others' F̄; the difference acting at the hinge is a
+    // moment e (F̄ − F̄ₐ) turning with the rotor, which through RTVIB's transfer rule
+    // (angular accelerations only, tests/rtvib_cockpit.rs) gives the estimate below. The rest
+    // of the full transfer (the 1/rev of the blade's shaft-force difference as heave, the
+    // 2/rev's share of the 1/rev moment) is left out: together they take 11 % off the
+    // estimate; 25 % bounds them.
+    //
+    // RTVIB's "up to 2 Gs" (L331) is NOT reproduced: the options that reproduce its undamaged
+    // 4/rev loads give 0.13 g, with 2/rev above 1/rev at every loss (against its "reduced
+    // amounts of 2/REV"); with the centrifugal imbalance of the lost tip (which RTVIB's
+    // "steady unbalanced load in the rotating system, which transfers … as a 1/REV", L335,
+    // may mean) 5.4 g, and 4.4 g at the c.g. (Ω²(e ΔM + ΔS_β)/m = 3.1 g on each in-plane
+    // axis, notes §8.3's 2.9 g plus the hinge's share, and √2 of that in the resultant). Neither is printed in the report; its
+    // Figure 2 is not in the OCR.
     let at_48 = rtvib_one[24];
-    println!("RTVIB-compatible 1/rev at 48 %: {at_48:.3} g (RTVIB text: up to 2 g)");
-    assert!((2.0 / 3.0..6.0).contains(&at_48));
+    let estimate_g = with_input(&rtvib, 0.48, |m, input| {
+        let main = m.components.iter().find_map(|c| c.as_main_rotor()).unwrap();
+        let rotor = main.rotor();
+        let solution = main.solution(input);
+        let n = 240;
+        let mean_up = |b: usize| {
+            (0..n)
+                .map(|k| -rotor.blade_load_at(&solution, b, TAU * k as f64 / n as f64).unwrap().force_n.z)
+                .sum::<f64>()
+                / n as f64
+        };
+        let moment = rotor.data().blades[0].hinge_offset_m * (mean_up(1) - mean_up(0));
+        let ct = rotor.body_to_rotor().transpose();
+        let response = |axis: Vector3<f64>| {
+            let wrench = helidyn::component::Wrench {
+                force_n: Vector3::zeros(),
+                moment_nm: ct * axis * moment,
+            };
+            helidyn::vibration::station_response(&m.mass, &wrench, &cockpit)
+        };
+        (response(Vector3::x()).norm_squared() + response(Vector3::y()).norm_squared()).sqrt()
+            / G0_M_S2
+    });
+    let imbalance_48 = table(&rtvib_imbalance, 0.48, cockpit).resultant_g(1);
+    println!(
+        "RTVIB-compatible 1/rev at 48 %: {at_48:.3} g (lost-lift estimate {estimate_g:.3} g); with the imbalance {imbalance_48:.2} g. RTVIB's text: up to 2 g — NOT reproduced"
+    );
+    assert!((at_48 / estimate_g - 1.0).abs() < 0.25, "{at_48} {estimate_g}");
 }
 
 #[test]
