@@ -335,3 +335,31 @@ fn pitt_peters_inflow_option() {
     let e = helidyn::aircraft::Model::from_text(&path, bad).unwrap_err();
     assert_eq!(e.key, "components[1].inflow", "{e}");
 }
+
+/// The RTVIB-comparison options are main-rotor keys: on a tail rotor they are refused, and a
+/// wrong value names the key.
+#[test]
+fn rtvib_options_are_main_rotor_keys() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/aircraft/uh60a.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    for line in [
+        "radial_flow = false",
+        "hub_loads = \"aerodynamic\"",
+        "torsion_dynamics = \"quasi_static\"",
+    ] {
+        let on_main =
+            text.replacen("shaft_tilt = \"3 deg\"", &format!("shaft_tilt = \"3 deg\"\n{line}"), 1);
+        helidyn::aircraft::Model::from_text(&path, on_main).unwrap_or_else(|e| panic!("{e}"));
+        let on_tail = text.replacen("cant = \"20 deg\"", &format!("cant = \"20 deg\"\n{line}"), 1);
+        let e = helidyn::aircraft::Model::from_text(&path, on_tail).unwrap_err();
+        let key = line.split(' ').next().unwrap();
+        assert_eq!(e.key, format!("components[1].{key}"), "{e}");
+    }
+    let bad = text.replacen(
+        "shaft_tilt = \"3 deg\"",
+        "shaft_tilt = \"3 deg\"\nhub_loads = \"inertial\"",
+        1,
+    );
+    let e = helidyn::aircraft::Model::from_text(&path, bad).unwrap_err();
+    assert!(e.to_string().contains("hub_loads"), "{e}");
+}
