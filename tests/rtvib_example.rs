@@ -191,10 +191,16 @@ fn undamaged_rtvib_compatible_rotor_against_rtvib_a4() {
     let phase_deg = |a: [f64; 2]| a[1].atan2(a[0]).to_degrees();
     let rule_g = (rule[0].norm_squared() + rule[1].norm_squared()).sqrt() / G0_M_S2;
     let full_g = vibration.resultant_g(4);
-    println!("4/rev                   ours: cos      sin   |amp|  phase  RTVIB (A-4): cos      sin   |amp|  phase  ratio");
-    for (name, (o, r)) in ["vertical force lb", "rolling moment ft·lb", "pitching moment ft·lb"]
-        .iter()
-        .zip(ours.iter().zip(&rtvib))
+    println!(
+        "4/rev                   ours: cos      sin   |amp|  phase  RTVIB (A-4): cos      sin   |amp|  phase  ratio"
+    );
+    for (name, (o, r)) in [
+        "vertical force lb",
+        "rolling moment ft·lb",
+        "pitching moment ft·lb",
+    ]
+    .iter()
+    .zip(ours.iter().zip(&rtvib))
     {
         println!(
             "{name:<22} {:9.1} {:8.1} {:7.1} {:6.1}°     {:9.1} {:8.1} {:7.1} {:6.1}°  {:.3}",
@@ -355,11 +361,17 @@ fn each_rtvib_option_moves_the_4_per_rev_loads() {
     let shipped = four_rev_ratios_at_rtvib_thrust(&rtvib_variant(dir.path(), &[]));
     let inertial = four_rev_ratios_at_rtvib_thrust(&rtvib_variant(
         dir.path(),
-        &[("hub_loads = \"aerodynamic\"", "hub_loads = \"aerodynamic_and_inertial\"")],
+        &[(
+            "hub_loads = \"aerodynamic\"",
+            "hub_loads = \"aerodynamic_and_inertial\"",
+        )],
     ));
     let dynamic_torsion = four_rev_ratios_at_rtvib_thrust(&rtvib_variant(
         dir.path(),
-        &[("torsion_dynamics = \"quasi_static\"", "torsion_dynamics = \"dynamic\"")],
+        &[(
+            "torsion_dynamics = \"quasi_static\"",
+            "torsion_dynamics = \"dynamic\"",
+        )],
     ));
     let radial_flow = four_rev_ratios_at_rtvib_thrust(&rtvib_variant(
         dir.path(),
@@ -449,7 +461,14 @@ fn tip_loss_sweep_rtvib_compatible_and_full_physics() {
                 .hypot(hb.cos_g.z - ha.cos_g.z)
                 .hypot((hb.sin_g.x - ha.sin_g.x).hypot(hb.sin_g.z - ha.sin_g.z));
             let blade = with_input(&rtvib, 0.0, |m, _| {
-                m.components.iter().find_map(|c| c.as_main_rotor()).unwrap().rotor().data().blades[0].clone()
+                m.components
+                    .iter()
+                    .find_map(|c| c.as_main_rotor())
+                    .unwrap()
+                    .rotor()
+                    .data()
+                    .blades[0]
+                    .clone()
             });
             let lost = helidyn::damage::tip_loss(&blade, f);
             let omega: f64 = 258.0 * TAU / 60.0;
@@ -462,7 +481,10 @@ fn tip_loss_sweep_rtvib_compatible_and_full_physics() {
                     - lost.flap_first_moment_kg_m)
                 / rtvib.model.mass.mass_kg
                 / G0_M_S2;
-            assert!((diff_g - expected_g).abs() < 1e-6 * expected_g, "{f}: {diff_g} {expected_g}");
+            assert!(
+                (diff_g - expected_g).abs() < 1e-6 * expected_g,
+                "{f}: {diff_g} {expected_g}"
+            );
         }
         if step >= 5 {
             // From 10 % loss on the damage harmonics dominate the undamaged 4/rev with full
@@ -487,8 +509,15 @@ fn tip_loss_sweep_rtvib_compatible_and_full_physics() {
     // amounts of 2/REV"); with the centrifugal imbalance of the lost tip (which RTVIB's
     // "steady unbalanced load in the rotating system, which transfers … as a 1/REV", L335,
     // may mean) 5.4 g, and 4.4 g at the c.g. (Ω²(e ΔM + ΔS_β)/m = 3.1 g on each in-plane
-    // axis, notes §8.3's 2.9 g plus the hinge's share, and √2 of that in the resultant). Neither is printed in the report; its
-    // Figure 2 is not in the OCR.
+    // axis, notes §8.3's 2.9 g plus the hinge's share, and √2 of that in the resultant).
+    // Neither is printed in the report; its Figure 2 is not in the OCR.
+    //
+    // One other reading of RTVIB's hub moments was tried (not built): the flap equation's
+    // spring moment K_B β with K_B = Ω²(I_β + e S_β) (eq. 33) as each blade's moment on the
+    // hub. It gives 1.90 g of 1/rev at 48 % — RTVIB's 2 g — but 2/rev above it (2.06 g; the
+    // damaged blade's K_B is 6.5 times smaller, so its 1/rev flapping no longer cancels),
+    // and undamaged 4/rev moments of 1.26 and 1.20 times RTVIB's with their phases 175-184°
+    // from its; the e × F reading built here has them within 12°.
     let at_48 = rtvib_one[24];
     let estimate_g = with_input(&rtvib, 0.48, |m, input| {
         let main = m.components.iter().find_map(|c| c.as_main_rotor()).unwrap();
@@ -497,7 +526,13 @@ fn tip_loss_sweep_rtvib_compatible_and_full_physics() {
         let n = 240;
         let mean_up = |b: usize| {
             (0..n)
-                .map(|k| -rotor.blade_load_at(&solution, b, TAU * k as f64 / n as f64).unwrap().force_n.z)
+                .map(|k| {
+                    -rotor
+                        .blade_load_at(&solution, b, TAU * k as f64 / n as f64)
+                        .unwrap()
+                        .force_n
+                        .z
+                })
                 .sum::<f64>()
                 / n as f64
         };
@@ -517,7 +552,10 @@ fn tip_loss_sweep_rtvib_compatible_and_full_physics() {
     println!(
         "RTVIB-compatible 1/rev at 48 %: {at_48:.3} g (lost-lift estimate {estimate_g:.3} g); with the imbalance {imbalance_48:.2} g. RTVIB's text: up to 2 g — NOT reproduced"
     );
-    assert!((at_48 / estimate_g - 1.0).abs() < 0.25, "{at_48} {estimate_g}");
+    assert!(
+        (at_48 / estimate_g - 1.0).abs() < 0.25,
+        "{at_48} {estimate_g}"
+    );
 }
 
 #[test]
