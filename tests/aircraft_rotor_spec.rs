@@ -347,10 +347,17 @@ fn rtvib_options_are_main_rotor_keys() {
         "hub_loads = \"aerodynamic\"",
         "torsion_dynamics = \"quasi_static\"",
     ] {
-        let on_main =
-            text.replacen("shaft_tilt = \"3 deg\"", &format!("shaft_tilt = \"3 deg\"\n{line}"), 1);
+        let on_main = text.replacen(
+            "shaft_tilt = \"3 deg\"",
+            &format!("shaft_tilt = \"3 deg\"\n{line}"),
+            1,
+        );
         helidyn::aircraft::Model::from_text(&path, on_main).unwrap_or_else(|e| panic!("{e}"));
-        let on_tail = text.replacen("cant = \"20 deg\"", &format!("cant = \"20 deg\"\n{line}"), 1);
+        let on_tail = text.replacen(
+            "cant = \"20 deg\"",
+            &format!("cant = \"20 deg\"\n{line}"),
+            1,
+        );
         let e = helidyn::aircraft::Model::from_text(&path, on_tail).unwrap_err();
         let key = line.split(' ').next().unwrap();
         assert_eq!(e.key, format!("components[1].{key}"), "{e}");

@@ -72,9 +72,7 @@ fn rtvib_eq_24(
         let fi = i as f64;
         // The report's last two lines have β_is where β_ic belongs and the reverse.
         let (lc, ls) = if as_printed { (bs, bc) } else { (bc, bs) };
-        inflow += omega * omega * r.powi(3) / 3.0
-            * fi
-            * (-bc * sin(fi * psi) + bs * cos(fi * psi));
+        inflow += omega * omega * r.powi(3) / 3.0 * fi * (-bc * sin(fi * psi) + bs * cos(fi * psi));
         inflow += au * r * r * omega / 2.0
             * (fi / 2.0)
             * (-lc * (cos((fi - 1.0) * psi) - cos((fi + 1.0) * psi))

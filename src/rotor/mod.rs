@@ -30,8 +30,8 @@ pub use airfoil::{Airfoil, AirfoilTable, LinearAirfoil, SectionCoefficients};
 pub use blade::{Blade, BladeMassMoments, BladeTorsion, DEFAULT_TIP_LOSS_FACTOR};
 pub use components::{MainRotor, PITT_PETERS_STATES, ROTOR_TELEMETRY, TailRotor, wake_of};
 pub use data::{
-    GroundEffect, HubLoads, MAX_DISTINCT_BLADES, MAX_FLAP_HARMONICS, Orientation, Quadrature, Rotation,
-    RotorData, SectionModel, SolverSettings, ThrustSide, TorsionDynamics,
+    GroundEffect, HubLoads, MAX_DISTINCT_BLADES, MAX_FLAP_HARMONICS, Orientation, Quadrature,
+    Rotation, RotorData, SectionModel, SolverSettings, ThrustSide, TorsionDynamics,
 };
 pub use inflow::{InflowDistribution, InflowForcing, ground_effect_factor, pitt_peters_derivative};
 pub use solution::{BladeFlap, HubLoad, RotorSolution};
