@@ -1,9 +1,11 @@
 //! RTVIB's UH-60A example (J. Fries, ARL-TR-75, 1993; seed 001): 160 kt, 4000 ft, 95 °F.
 //!
 //! * RTVIB-compatible mode (`scenarios/aircraft/uh60a-rtvib.toml`: its inflow, eq. 15; its
-//!   small-angle sections, eqs. 10-16; its blade, torsion, mass, geometry; no centrifugal
+//!   small-angle sections without radial flow, eqs. 6, 10-16; hub loads from its eq. 24
+//!   aerodynamic force alone; quasi-static torsion; its blade, mass, geometry; no centrifugal
 //!   imbalance), flown at its printed trim (`scenarios/uh60a-rtvib-tip-loss-48.toml`: A-4
-//!   collective 38.57°, pitch 8.32° nose down, A-2 cyclic T1 0.88°, T2 −10.79°), against its
+//!   thrust 16 266 lb — collective 37.49° here, 38.57° in RTVIB — pitch 8.32° nose down,
+//!   A-2 cyclic T1 0.88°, T2 −10.79°), against its
 //!   printed undamaged thrust, downwash, 4/rev hub loads and cockpit level, and its
 //!   0-48 % tip-loss result (Figure 2, whose numbers are not in the report: only its text's
 //!   "up to 2 Gs … at 1/REV" with "reduced amounts of 2/REV … 5/REV", L331);
