@@ -379,7 +379,9 @@ fn mode_names_are_stable_along_a_bo105_sweep() {
     assert!(dutch_roll[0][8].1.imag_rad_s > 1.5);
     // The hover heave subsidence (Z_w/m ≈ −0.31 /s, tests/linearize_hover.rs) continues into
     // the forward-flight pitch subsidence (−0.29 /s at μ = 0.2, tests/linearize_bo105.rs), and
-    // the hover yaw subsidence (N_r ≈ −0.5 /s) into the spiral: one track each.
+    // the hover yaw subsidence (N_r ≈ −0.48 /s, the tail rotor's: the fin carries no yaw
+    // damping in the vertical wake; −0.40 /s with the roll and heave coupling) into the
+    // spiral: one track each.
     let pitch = full(ModeKind::Pitch);
     assert_eq!(pitch.len(), 1, "one pitch track");
     assert!(
@@ -390,5 +392,5 @@ fn mode_names_are_stable_along_a_bo105_sweep() {
     assert!((pitch[0][0].1.real_per_s + 0.309).abs() < 0.01);
     let spiral = full(ModeKind::Spiral);
     assert_eq!(spiral.len(), 1, "one spiral track");
-    assert!((spiral[0][0].1.real_per_s + 0.504).abs() < 0.01);
+    assert!((spiral[0][0].1.real_per_s + 0.403).abs() < 0.01);
 }

@@ -126,7 +126,7 @@ fn balance(aircraft: &Aircraft, speed_m_s: f64) {
 
     // Surfaces report their angle of attack and their lift and drag in chord axes: the surface
     // axes turned nose up by the incidence i about y_s (src/airframe/lifting_surface.rs), so
-    // α = i for a flow along x_s. Their local flow is the flight velocity plus the main rotor's
+    // α = i for a flow along x_s, the flow taken normal to the span. Their local flow is the flight velocity plus the main rotor's
     // downwash K v₀ along body z (K = 1 in all shipped files), read from the main rotor's own
     // telemetry.
     let v = p.state.velocity_body_m_s;
@@ -141,9 +141,11 @@ fn balance(aircraft: &Aircraft, speed_m_s: f64) {
         };
         // Chord axes: x_c = x_s cos i − z_s sin i, z_c = x_s sin i + z_s cos i (and back).
         let (si, ci) = s.incidence_rad.sin_cos();
-        let vc = Vector3::new(ci * vs.x - si * vs.z, vs.y, si * vs.x + ci * vs.z);
-        let alpha = vc.z.atan2(vc.x.hypot(vc.y));
-        let beta = vc.y.atan2(vc.x);
+        // Only the velocity normal to the span (y_s) loads the surface (the crossflow
+        // principle, Padfield 2007 §3.2.5): its flow has no sideslip.
+        let vc = Vector3::new(ci * vs.x - si * vs.z, 0.0, si * vs.x + ci * vs.z);
+        let alpha = vc.z.atan2(vc.x);
+        let beta = 0.0;
         let reported = t.get(s.name, "angle_of_attack_rad");
         assert!(
             (reported - alpha).abs() < 1e-9,
