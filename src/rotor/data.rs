@@ -113,8 +113,7 @@ pub struct SolverSettings {
     pub flap_harmonics: usize,
     /// Converged when every Newton correction is below this: flap harmonics in rad and the
     /// inflow ratio λ_i (dimensionless). Default 1e-6 (6e-5° of flapping); Newton converging
-    /// quadratically, the loads are then within about 1e-6 relative of the limit. Default 1e-6 (0.00006° of flapping; the loads are then
-    /// within about 1e-5 of the fully converged values, Newton's step being quadratic).
+    /// quadratically, the loads are then within about 1e-6 relative of the limit.
     pub tolerance: f64,
     pub max_iterations: usize,
 }
