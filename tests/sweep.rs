@@ -352,6 +352,10 @@ fn tip_loss_rows_are_the_single_runs_vibration() {
 fn damaged_scenario(dir: &Path, extra_damage_keys: &str) -> PathBuf {
     let aircraft =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/aircraft/handbook-sample.toml");
+    damaged_scenario_of(dir, &aircraft, extra_damage_keys)
+}
+
+fn damaged_scenario_of(dir: &Path, aircraft: &Path, extra_damage_keys: &str) -> PathBuf {
     let text = std::fs::read_to_string(scenario_path()).unwrap().replace(
         "aircraft = \"aircraft/handbook-sample.toml\"",
         &format!("aircraft = {:?}", aircraft.display().to_string()),
@@ -361,24 +365,29 @@ fn damaged_scenario(dir: &Path, extra_damage_keys: &str) -> PathBuf {
     path
 }
 
-#[test]
-fn the_damaged_trim_is_the_trim_of_the_aircraft_damaged_before_it() {
-    let dir = tempfile::tempdir().unwrap();
-    let scenario = damaged_scenario(dir.path(), "");
-    let sweep = dir.path().join("sweep.toml");
+/// A sweep of blade 1's tip loss over `values`, 0.9 s each (the four revolutions the
+/// vibration columns need); the header and the rows.
+fn tip_loss_sweep(dir: &Path, scenario: &Path, values: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let sweep = dir.join("sweep.toml");
     std::fs::write(
         &sweep,
         format!(
-            "scenario = {:?}\n[set]\nduration = \"0.9 s\"\n[[parameters]]\nkey = \"damage[0].tip_loss\"\nname = \"tip_loss\"\nvalues = [0.0, 0.05, 0.1]\n",
+            "scenario = {:?}\n[set]\nduration = \"0.9 s\"\n[[parameters]]\nkey = \"damage[0].tip_loss\"\nname = \"tip_loss\"\nvalues = {values}\n",
             scenario.display().to_string()
         ),
     )
     .unwrap();
     let plan = SweepPlan::load(&sweep).unwrap();
-    let out = dir.path().join("out.csv");
+    let out = dir.join("out.csv");
     run_sweep(&plan, &options(out.clone())).unwrap();
-    let table = rows(&out);
-    let header = columns(&plan);
+    (columns(&plan), rows(&out))
+}
+
+#[test]
+fn the_damaged_trim_is_the_trim_of_the_aircraft_damaged_before_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = damaged_scenario(dir.path(), "");
+    let (header, table) = tip_loss_sweep(dir.path(), &scenario, "[0.0, 0.05, 0.1]");
     let at = |name: &str| header.iter().position(|h| h == name).unwrap();
     let value = |row: &[String], name: &str| -> f64 { row[at(name)].parse().unwrap() };
     let mut collectives = Vec::new();
@@ -425,4 +434,57 @@ fn the_damaged_trim_is_the_trim_of_the_aircraft_damaged_before_it() {
         collectives.windows(2).all(|w| w[1] > w[0]),
         "{collectives:?}"
     );
+}
+
+/// With the collective's travel ending between the trim of the undamaged aircraft and that of
+/// the one with 10 % of a blade lost, the undamaged case stays controllable and the damaged
+/// one is not: its trim fails on the collective and says so, while the run itself (controls
+/// held at the undamaged trim) is fine.
+#[test]
+fn a_damaged_aircraft_that_cannot_trim_within_its_travel_is_not_controllable() {
+    let dir = tempfile::tempdir().unwrap();
+    let collective_deg = |tip_loss: f64| {
+        let path = damaged_scenario(dir.path(), "before_trim = true\n");
+        let text = std::fs::read_to_string(&path)
+            .unwrap()
+            .replace("tip_loss = 0.0", &format!("tip_loss = {tip_loss}"));
+        Scenario::from_text(&path, text, None)
+            .unwrap()
+            .controls
+            .collective_rad
+            .to_degrees()
+    };
+    let limit_deg = 0.5 * (collective_deg(0.0) + collective_deg(0.1));
+    let shipped =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/aircraft/handbook-sample.toml");
+    let text = std::fs::read_to_string(shipped).unwrap();
+    let anchor = "collective = [\"-2 deg\", \"20 deg\"]";
+    assert_eq!(text.matches(anchor).count(), 1);
+    let aircraft = dir.path().join("limited.toml");
+    std::fs::write(
+        &aircraft,
+        text.replace(
+            anchor,
+            &format!("collective = [\"-2 deg\", \"{limit_deg} deg\"]"),
+        ),
+    )
+    .unwrap();
+    let scenario = damaged_scenario_of(dir.path(), &aircraft, "");
+    let (header, table) = tip_loss_sweep(dir.path(), &scenario, "[0.0, 0.1]");
+    let at = |name: &str| header.iter().position(|h| h == name).unwrap();
+    for row in &table {
+        assert_eq!(row[1], "ok", "{row:?}");
+        let intact = row[at("tip_loss")] == "0.0";
+        assert_eq!(row[at("controllable")], intact.to_string(), "{row:?}");
+        let trim = &row[at("damaged_trim")];
+        if intact {
+            assert_eq!(trim, "ok");
+        } else {
+            assert!(
+                trim.starts_with("failed: ") && trim.contains("collective"),
+                "{row:?}"
+            );
+            assert_eq!(row[at("damaged_trim_collective_deg")], "");
+        }
+    }
 }
