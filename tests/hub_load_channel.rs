@@ -192,7 +192,7 @@ fn the_logged_hub_load_of_identical_blades_is_the_mean_plus_the_n_per_rev_family
         );
         // The rotor's mean is a 240-point azimuth quadrature of one blade, the time history
         // ~233 samples per revolution of four blades at the flight's actual state. Measured
-        // within 0.4 % of the larger of the mean and the 4/rev amplitude (hub_moment_x_nm);
+        // within 0.3 % of the larger of the mean and the 4/rev amplitude (hub_force_y_n);
         // bound 1 %.
         assert!(
             (c0 - sign * mean_value).abs() < 0.01 * scale,
