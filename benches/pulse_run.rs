@@ -14,13 +14,10 @@
 //! 15 000 × `main_rotor` / `logged`, and likewise for the others.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use helidyn::atmosphere::isa;
-use helidyn::component::ComponentInput;
 use helidyn::dynamics::Integrator;
 use helidyn::record::record_run;
 use helidyn::scenario::Scenario;
 use helidyn::sim;
-use nalgebra::Vector3;
 use std::hint::black_box;
 use std::path::Path;
 use std::time::Duration;
@@ -62,16 +59,8 @@ fn step_parts(c: &mut Criterion) {
     let scenario = default_scenario();
     let model = &scenario.model;
     let state = scenario.initial_state;
-    let air = isa(-state.position_ned_m.z, scenario.temperature).unwrap();
-    let input = ComponentInput {
-        time_s: 0.0,
-        state: &state,
-        controls: &scenario.controls,
-        air: &air,
-        wind_ned_m_s: Vector3::zeros(),
-        rotor_wake: None,
-        states: &scenario.initial_component_states,
-    };
+    let air = scenario.initial_air().unwrap();
+    let input = scenario.initial_input(&air);
     let mut group = c.benchmark_group("step_parts");
     group.bench_function("model_loads", |b| {
         b.iter(|| black_box(model.loads(black_box(&input), None)))

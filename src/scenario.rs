@@ -19,8 +19,8 @@
 //! ([`crate::damage::spec`]), `[vibration]` ([`crate::vibration::settings`]).
 
 use crate::aircraft::Model;
-use crate::atmosphere::TemperatureSpec;
-use crate::component::BladePitch;
+use crate::atmosphere::{AirState, AtmosphereError, TemperatureSpec, isa};
+use crate::component::{BladePitch, ComponentInput};
 use crate::damage::{BladeDamage, DamageSpec, compile_all, compile_event_data};
 use crate::dynamics::{EulerAngles, IntegratorKind, RigidBodyState, STANDARD_GRAVITY_M_S2};
 use crate::events::{Action, Damage, EventSet, EventSpec, build_events};
@@ -570,6 +570,25 @@ impl Scenario {
 
     pub fn duration_s(&self) -> f64 {
         self.steps as f64 * self.dt_s
+    }
+
+    /// The air at the initial altitude: ISA with the scenario's temperature.
+    pub fn initial_air(&self) -> Result<AirState, AtmosphereError> {
+        isa(-self.initial_state.position_ned_m.z, self.temperature)
+    }
+
+    /// What the components see as the run starts: the initial state, controls and component
+    /// states in still air `air` (from [`Scenario::initial_air`]).
+    pub fn initial_input<'a>(&'a self, air: &'a AirState) -> ComponentInput<'a> {
+        ComponentInput {
+            time_s: 0.0,
+            state: &self.initial_state,
+            controls: &self.controls,
+            air,
+            wind_ned_m_s: Vector3::zeros(),
+            rotor_wake: None,
+            states: &self.initial_component_states,
+        }
     }
 }
 

@@ -176,13 +176,16 @@ fn the_logged_hub_load_of_identical_blades_is_the_mean_plus_the_n_per_rev_family
         (3, 3, 1.0),
         (4, 4, 1.0),
     ];
+    let fields = hub_fields();
+    let (thrust, _) = harmonics(samples, |s| s.mean[0]);
+    let radius_m = 26.83 * 0.3048; // uh60a.toml, RTVIB R
     for (hub, mean, sign) in signs {
+        let field = fields[hub];
         let (c0, amp) = harmonics(samples, |s| s.hub[hub]);
         let (mean_value, _) = harmonics(samples, |s| s.mean[mean]);
         let scale = amp[3].max(mean_value.abs());
         println!(
-            "{}: time-history mean {:.2}, rotor mean {:.2}; 1…8/rev {:?}",
-            hub_fields()[hub],
+            "{field}: time-history mean {:.2}, rotor mean {:.2}; 1…8/rev {:?}",
             c0,
             sign * mean_value,
             amp[..8]
@@ -196,36 +199,33 @@ fn the_logged_hub_load_of_identical_blades_is_the_mean_plus_the_n_per_rev_family
         // bound 1 %.
         assert!(
             (c0 - sign * mean_value).abs() < 0.01 * scale,
-            "{}: mean {c0} against {}",
-            hub_fields()[hub],
+            "{field}: mean {c0} against {}",
             sign * mean_value
         );
-    }
-    // Only multiples of N = 4 pass the hub. What remains at the other harmonics is 1 … 4 N
-    // (N·m), some 1e-3 of the 4/rev amplitude: the same at 0.7 s and 3 s of flight, for
-    // Newton tolerances 1e-6 … 1e-12 and for 12 or 24 fitted harmonics, so neither the
-    // start transient, the rotor solver nor the fit. Likely source (not proven): the 1-ms
-    // step samples the load 232.6 times a revolution, and its high harmonics (reverse-flow
-    // kinks) alias to non-integer frequencies that leak into a two-revolution fit. Bound:
-    // 2e-4 of the thrust for forces and of thrust × radius for moments (measured ≤ 5.3e-5
-    // and 4e-6), against 0.37 of the thrust at 1/rev for a 48 % tip loss (the next test).
-    let (thrust, _) = harmonics(samples, |s| s.mean[0]);
-    let radius_m = 26.83 * 0.3048; // uh60a.toml, RTVIB R
-    for (k, field) in hub_fields().iter().enumerate().take(5) {
-        let scale = if k < 3 { thrust } else { thrust * radius_m };
-        let (_, amp) = harmonics(samples, |s| s.hub[k]);
+        // Only multiples of N = 4 pass the hub. What remains at the other harmonics is 1 … 4
+        // N (N·m), some 1e-3 of the 4/rev amplitude: the same at 0.7 s and 3 s of flight,
+        // for Newton tolerances 1e-6 … 1e-12 and for 12 or 24 fitted harmonics, so neither
+        // the start transient, the rotor solver nor the fit. Likely source (not proven): the
+        // 1-ms step samples the load 232.6 times a revolution, and its high harmonics
+        // (reverse-flow kinks) alias to non-integer frequencies that leak into a
+        // two-revolution fit. Bound: 2e-4 of the thrust for forces and of thrust × radius for
+        // moments (measured ≤ 5.3e-5 and 4e-6), against 0.37 of the thrust at 1/rev for a
+        // 48 % tip loss (the next test).
+        let family_scale = if hub < 3 { thrust } else { thrust * radius_m };
         for n in [1, 2, 3, 5, 6, 7] {
             assert!(
-                amp[n - 1] < 2e-4 * scale,
-                "{field}: {n}/rev {} against the scale {scale}",
+                amp[n - 1] < 2e-4 * family_scale,
+                "{field}: {n}/rev {} against the scale {family_scale}",
                 amp[n - 1]
             );
         }
+        // The 4/rev vertical shear is RTVIB's headline load (212.7 lb printed;
+        // tests/rtvib_example.rs compares the model with it): here it must merely be a real
+        // load, tens of lb or more.
+        if hub == 2 {
+            assert!(amp[3] > 100.0, "4/rev vertical shear {} N", amp[3]);
+        }
     }
-    // The 4/rev vertical shear is RTVIB's headline load (212.7 lb printed; tests/rtvib_example.rs
-    // compares the model with it): here it must merely be a real load, tens of lb or more.
-    let (_, fz) = harmonics(samples, |s| s.hub[2]);
-    assert!(fz[3] > 100.0, "4/rev vertical shear {} N", fz[3]);
     newtons_law(&flight, &[4, 8]);
 }
 

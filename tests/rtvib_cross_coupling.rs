@@ -15,10 +15,8 @@
 //! eq. (9) resolves −dD sin φ into it, the C_D of "(a + C_D)" — so the comparison is made
 //! with C_D = 0 and the size of RTVIB's C_D terms is printed.
 
-use helidyn::component::ComponentInput;
 use helidyn::scenario::Scenario;
 use helidyn::units::LBF_N;
-use nalgebra::Vector3;
 use std::f64::consts::TAU;
 use std::path::PathBuf;
 
@@ -115,16 +113,8 @@ fn numerical_azimuth_integration_is_rtvib_eq_24_term_by_term() {
     let path = dir.path().join("s.toml");
     std::fs::write(&path, text).unwrap();
     let s = Scenario::load(&path).unwrap_or_else(|e| panic!("{e}"));
-    let air = helidyn::atmosphere::isa(-s.initial_state.position_ned_m.z, s.temperature).unwrap();
-    let input = ComponentInput {
-        time_s: 0.0,
-        state: &s.initial_state,
-        controls: &s.controls,
-        air: &air,
-        wind_ned_m_s: Vector3::zeros(),
-        rotor_wake: None,
-        states: &s.initial_component_states,
-    };
+    let air = s.initial_air().unwrap();
+    let input = s.initial_input(&air);
     let main = s
         .model
         .components
@@ -170,45 +160,25 @@ fn numerical_azimuth_integration_is_rtvib_eq_24_term_by_term() {
         // Our blade's shaft force up: −F_z of its hub load (aerodynamic only, hinge at the
         // centre, cos β = 1 in the small-angle section).
         let ours = -rotor.blade_load_at(&solution, 0, psi).unwrap().force_n.z;
-        let rtvib = rtvib_eq_24(
-            psi,
-            half_rho_c,
-            a,
-            0.0,
-            omega,
-            blade.tip_radius_m,
-            au,
-            gu,
-            theta,
-            &beta,
-            false,
-        );
-        let printed = rtvib_eq_24(
-            psi,
-            half_rho_c,
-            a,
-            0.0,
-            omega,
-            blade.tip_radius_m,
-            au,
-            gu,
-            theta,
-            &beta,
-            true,
-        );
-        let with_cd = rtvib_eq_24(
-            psi,
-            half_rho_c,
-            a,
-            0.04,
-            omega,
-            blade.tip_radius_m,
-            au,
-            gu,
-            theta,
-            &beta,
-            false,
-        );
+        // Eq. (24) at this azimuth with drag coefficient `cd`, as corrected or as printed.
+        let eq_24 = |cd: f64, as_printed: bool| {
+            rtvib_eq_24(
+                psi,
+                half_rho_c,
+                a,
+                cd,
+                omega,
+                blade.tip_radius_m,
+                au,
+                gu,
+                theta,
+                &beta,
+                as_printed,
+            )
+        };
+        let rtvib = eq_24(0.0, false);
+        let printed = eq_24(0.0, true);
+        let with_cd = eq_24(0.04, false);
         largest_printed = largest_printed.max((ours - printed).abs());
         largest = largest.max(rtvib.abs());
         largest_diff = largest_diff.max((ours - rtvib).abs());

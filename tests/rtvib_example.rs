@@ -81,17 +81,8 @@ fn tip_loss(fraction: f64) -> BladeDamage {
 /// The model with blade 1 losing `fraction` of its radius, and the start input of `s`.
 fn with_input<T>(s: &Scenario, fraction: f64, f: impl FnOnce(&Model, &ComponentInput) -> T) -> T {
     let damaged = helidyn::damage::damaged_copy(&s.model, &[tip_loss(fraction)]).unwrap();
-    let air = helidyn::atmosphere::isa(-s.initial_state.position_ned_m.z, s.temperature).unwrap();
-    let input = ComponentInput {
-        time_s: 0.0,
-        state: &s.initial_state,
-        controls: &s.controls,
-        air: &air,
-        wind_ned_m_s: Vector3::zeros(),
-        rotor_wake: None,
-        states: &s.initial_component_states,
-    };
-    f(&damaged, &input)
+    let air = s.initial_air().unwrap();
+    f(&damaged, &s.initial_input(&air))
 }
 
 fn table(s: &Scenario, fraction: f64, station: Vector3<f64>) -> VibrationTable {
@@ -302,21 +293,15 @@ fn four_rev_ratios_at_rtvib_thrust(s: &Scenario) -> [f64; 3] {
         .iter()
         .find_map(|c| c.as_main_rotor())
         .unwrap();
-    let air = helidyn::atmosphere::isa(-s.initial_state.position_ned_m.z, s.temperature).unwrap();
+    let air = s.initial_air().unwrap();
     let target_n = 15_948.81 / (11.32f64).to_radians().cos() * LBF_N;
     let solve = |collective_rad: f64| {
         let mut controls = s.controls;
         controls.collective_rad = collective_rad;
-        let input = ComponentInput {
-            time_s: 0.0,
-            state: &s.initial_state,
+        main.solution(&ComponentInput {
             controls: &controls,
-            air: &air,
-            wind_ned_m_s: Vector3::zeros(),
-            rotor_wake: None,
-            states: &s.initial_component_states,
-        };
-        main.solution(&input)
+            ..s.initial_input(&air)
+        })
     };
     let (mut c0, mut c1) = (s.controls.collective_rad, s.controls.collective_rad - 0.02);
     let (mut f0, mut f1) = (solve(c0).thrust_n - target_n, solve(c1).thrust_n - target_n);

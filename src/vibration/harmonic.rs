@@ -103,18 +103,10 @@ pub fn scenario_start_vibration(
             .map_err(|e| VibrationError::Log(format!("damage: {}: {}", e.key, e.message)))?;
         &damaged
     };
-    let state = scenario.initial_state;
-    let air = crate::atmosphere::isa(-state.position_ned_m.z, scenario.temperature)
+    let air = scenario
+        .initial_air()
         .map_err(|e| VibrationError::Log(e.to_string()))?;
-    let input = ComponentInput {
-        time_s: 0.0,
-        state: &state,
-        controls: &scenario.controls,
-        air: &air,
-        wind_ned_m_s: Vector3::zeros(),
-        rotor_wake: None,
-        states: &scenario.initial_component_states,
-    };
+    let input = scenario.initial_input(&air);
     let station = scenario
         .vibration
         .map_or_else(Vector3::zeros, |v| v.station_body_m);
