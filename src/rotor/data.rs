@@ -211,6 +211,22 @@ pub enum TorsionDynamics {
 pub const MAX_DISTINCT_BLADES: usize = 8;
 /// Most flap harmonics K.
 pub const MAX_FLAP_HARMONICS: usize = 6;
+/// Most blades on one rotor. Main rotors carry up to eight (Mi-26) and shrouded tail fans up
+/// to about 18; the bound is there so a mistyped count is an error, not a rotor of billions of
+/// blades that exhausts memory.
+pub const MAX_BLADES: usize = 24;
+
+/// `blade_count` lies in 2 … [`MAX_BLADES`].
+pub(crate) fn check_blade_count(blade_count: usize) -> Result<(), KeyError> {
+    if (2..=MAX_BLADES).contains(&blade_count) {
+        Ok(())
+    } else {
+        Err(KeyError::new(
+            "blade_count",
+            format!("must lie in 2 … {MAX_BLADES}, got {blade_count}"),
+        ))
+    }
+}
 
 impl RotorData {
     /// A rotor of `blade_count` copies of `blade`, default numerics, no ground effect.
@@ -241,12 +257,7 @@ impl RotorData {
 
     /// Checks the data; keys are relative to the rotor spec (`blades[2].chord`).
     pub fn validate(&self) -> Result<(), KeyError> {
-        if self.blade_count < 2 {
-            return Err(KeyError::new(
-                "blade_count",
-                format!("must be at least 2, got {}", self.blade_count),
-            ));
-        }
+        check_blade_count(self.blade_count)?;
         if self.blades.len() != self.blade_count {
             return Err(KeyError::new(
                 "blades",

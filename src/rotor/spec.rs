@@ -218,12 +218,7 @@ impl RotorSpec {
         if self.name.trim().is_empty() {
             return Err(KeyError::new("name", "must not be empty"));
         }
-        if self.blade_count < 2 {
-            return Err(KeyError::new(
-                "blade_count",
-                format!("must be at least 2, got {}", self.blade_count),
-            ));
-        }
+        super::data::check_blade_count(self.blade_count)?;
         if let Some(list) = &self.blades
             && list.len() != self.blade_count
         {

@@ -10,7 +10,9 @@
 //!
 //! The case counts keep the module to a few seconds on two cores; `HELIDYN_FUZZ_CASES=n` runs n
 //! cases of each property instead (each property prints its count and time with
-//! `--nocapture`). Failures are not persisted to files: proptest prints the shrunk case.
+//! `--nocapture`). The cases are drawn from a fixed seed, so the module repeats run to run;
+//! `HELIDYN_FUZZ_SEED=n` draws another set. Failures are not persisted to files: proptest
+//! prints the shrunk case.
 
 use crate::common::{aircraft_path, repo_path};
 use helidyn::aircraft::Model;
@@ -19,7 +21,7 @@ use helidyn::scenario::Scenario;
 use helidyn::sweep::SweepPlan;
 use proptest::prelude::*;
 use proptest::sample::Index;
-use proptest::test_runner::{Config, TestRunner};
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use std::cell::Cell;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -51,12 +53,26 @@ fn cases(default: u32) -> u32 {
         .unwrap_or(default)
 }
 
+/// A runner with proptest's fixed seed, so every run (and CI) draws the same cases;
+/// `HELIDYN_FUZZ_SEED=n` draws another set, to search further.
 fn runner(cases: u32) -> TestRunner {
-    TestRunner::new(Config {
+    let config = Config {
         cases,
         failure_persistence: None,
         ..Config::default()
-    })
+    };
+    let rng = match std::env::var("HELIDYN_FUZZ_SEED")
+        .ok()
+        .and_then(|n| n.parse::<u64>().ok())
+    {
+        Some(seed) => {
+            let mut bytes = [0u8; 32];
+            bytes[..8].copy_from_slice(&seed.to_le_bytes());
+            TestRng::from_seed(RngAlgorithm::ChaCha, &bytes)
+        }
+        None => TestRng::deterministic_rng(config.rng_algorithm),
+    };
+    TestRunner::new_with_rng(config, rng)
 }
 
 /// One step of a key path: a table key or an array index.

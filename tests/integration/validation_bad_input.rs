@@ -344,3 +344,21 @@ fn cold_trim_at_250_kt_is_refused() {
         "expected a saturated control, got {result:?}"
     );
 }
+
+/// A mistyped blade count is refused before any blade is built: a count of 2⁶³ − 1 would
+/// otherwise allocate that many blades (found by `fuzz_inputs`).
+#[test]
+fn a_blade_count_beyond_any_rotor_is_refused() {
+    let text = edit(
+        &shipped("uh60a.toml"),
+        "blade_count = 4             # RTVIB N",
+        "blade_count = 9223372036854775807 # RTVIB N",
+    );
+    let e = error_of("uh60a.toml", text);
+    assert_error(
+        &e,
+        "uh60a.toml",
+        "components[0].blade_count",
+        &["2 … 24", "9223372036854775807"],
+    );
+}
