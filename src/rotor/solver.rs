@@ -121,9 +121,13 @@ pub struct Rotor {
     body_to_rotor: Matrix3<f64>,
     distinct: Vec<DistinctBlade>,
     blade_to_distinct: Vec<usize>,
-    /// cos kψ_i and sin kψ_i, index k·N + i, k = 0 … K.
+    /// cos kψ_i and sin kψ_i, index i·(2K + 1) + k, k = 0 … 2K (the Jacobian projects
+    /// products of two basis functions, harmonics up to 2K: `sweep`'s module doc); a point's
+    /// harmonics are contiguous.
     cos_table: Vec<f64>,
     sin_table: Vec<f64>,
+    /// 2K + 1: the tables' row length.
+    table_harmonics: usize,
     disc_radius_m: f64,
 }
 
@@ -171,14 +175,15 @@ impl Rotor {
             }
         }
         let n = data.quadrature.azimuth_points;
-        let k_max = data.solver.flap_harmonics.max(1);
-        let mut cos_table = vec![0.0; (k_max + 1) * n];
-        let mut sin_table = vec![0.0; (k_max + 1) * n];
-        for k in 0..=k_max {
-            for i in 0..n {
+        let k_max = 2 * data.solver.flap_harmonics.max(1);
+        let table_harmonics = k_max + 1;
+        let mut cos_table = vec![0.0; table_harmonics * n];
+        let mut sin_table = vec![0.0; table_harmonics * n];
+        for i in 0..n {
+            for k in 0..=k_max {
                 let (s, c) = (k as f64 * 2.0 * PI * i as f64 / n as f64).sin_cos();
-                cos_table[k * n + i] = c;
-                sin_table[k * n + i] = s;
+                cos_table[i * table_harmonics + k] = c;
+                sin_table[i * table_harmonics + k] = s;
             }
         }
         let body_to_rotor = data.orientation.body_to_rotor();
@@ -189,6 +194,7 @@ impl Rotor {
             blade_to_distinct,
             cos_table,
             sin_table,
+            table_harmonics,
             disc_radius_m,
         })
     }

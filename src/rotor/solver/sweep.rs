@@ -1,11 +1,23 @@
 //! One blade's pass around the azimuth: the harmonic-balance residual of its flap (and torsion)
 //! equation, projected onto 1, cos kψ, sin kψ by the N-point rule, with its analytic Jacobian,
 //! the mean thrust and its derivatives, and the mean hub load (module doc of [`super`]).
+//!
+//! The Jacobian's entries are projections Σ_i f(ψ_i) φ_j(ψ_i) φ_c(ψ_i) (and with dφ_c/dψ) of a
+//! pointwise derivative f on products of two basis functions. By the product-to-sum identities
+//! (cos a cos b = ½[cos(a − b) + cos(a + b)], and so on) each is a combination of the N-point
+//! sums Σ f cos mψ_i and Σ f sin mψ_i for m = 0 … 2K. So a pass accumulates those 2(2K + 1)
+//! sums per pointwise derivative instead of the (2K + 1)² entries per point, and assembles the
+//! Jacobian from them once ([`Projections`]); the identities hold at every point, so the
+//! result is the same sum to round-off (`jacobian_tests` checks it against central
+//! differences).
 
 use super::{DistinctBlade, Rotor};
 use crate::rotor::data::{SectionModel, TorsionDynamics};
 use crate::rotor::element::{Conditions, Flap, LANES, SpanSums, Winds, hub_load, integrate_span};
 use crate::rotor::solution::{BladeFlap, HubLoad, MAX_FLAP_COEFFICIENTS};
+
+/// Harmonics m = 0 … 2K of the projections (module doc).
+const MAX_PRODUCT_HARMONICS: usize = MAX_FLAP_COEFFICIENTS;
 use nalgebra::{SMatrix, SVector};
 
 /// The pass's results for a blade of `N` unknowns: the flap coefficients c₀ … c_{nc−1}, then,
@@ -36,6 +48,84 @@ pub(super) struct Need {
     pub(super) jacobian: bool,
     /// The mean hub load.
     pub(super) loads: bool,
+}
+
+/// The pointwise derivatives whose projections make the Jacobian: of the flap residual with
+/// respect to β and dβ/dψ, and, for a blade elastic in torsion, of −M_ea with respect to β,
+/// dβ/dψ and θ_e, and of the flap residual with respect to θ_e.
+const FLAP_DERIVATIVES: usize = 2;
+const ALL_DERIVATIVES: usize = 6;
+
+/// Σ_i f(ψ_i) cos mψ_i and Σ_i f(ψ_i) sin mψ_i, m = 0 … 2K, of each pointwise derivative f
+/// (module doc).
+struct Projections {
+    cos: [[f64; MAX_PRODUCT_HARMONICS]; ALL_DERIVATIVES],
+    sin: [[f64; MAX_PRODUCT_HARMONICS]; ALL_DERIVATIVES],
+}
+
+/// Basis function `index` (1, cos ψ, sin ψ, cos 2ψ, …) as (is a sine, harmonic).
+fn basis(index: usize) -> (bool, isize) {
+    (index > 0 && index % 2 == 0, index.div_ceil(2) as isize)
+}
+
+impl Projections {
+    fn new() -> Self {
+        Self {
+            cos: [[0.0; MAX_PRODUCT_HARMONICS]; ALL_DERIVATIVES],
+            sin: [[0.0; MAX_PRODUCT_HARMONICS]; ALL_DERIVATIVES],
+        }
+    }
+
+    /// Adds point i's `values` of the first `count` derivatives, with cos mψ_i and sin mψ_i in
+    /// `cos_m` and `sin_m`.
+    fn add(&mut self, values: &[f64; ALL_DERIVATIVES], count: usize, cos_m: &[f64], sin_m: &[f64]) {
+        for f in 0..count {
+            let v = values[f];
+            for ((c, s), (cm, sm)) in self.cos[f]
+                .iter_mut()
+                .zip(self.sin[f].iter_mut())
+                .zip(cos_m.iter().zip(sin_m))
+            {
+                *c += v * cm;
+                *s += v * sm;
+            }
+        }
+    }
+
+    fn cos_sum(&self, f: usize, m: isize) -> f64 {
+        self.cos[f][m.unsigned_abs()]
+    }
+
+    fn sin_sum(&self, f: usize, m: isize) -> f64 {
+        (m.signum() as f64) * self.sin[f][m.unsigned_abs()]
+    }
+
+    /// Σ_i f φ_j φ_c over two basis functions given as (is a sine, harmonic).
+    fn product(&self, f: usize, (sin_j, hj): (bool, isize), (sin_c, hc): (bool, isize)) -> f64 {
+        let (d, s) = (hj - hc, hj + hc);
+        0.5 * match (sin_j, sin_c) {
+            (false, false) => self.cos_sum(f, d) + self.cos_sum(f, s),
+            (true, true) => self.cos_sum(f, d) - self.cos_sum(f, s),
+            (false, true) => self.sin_sum(f, s) - self.sin_sum(f, d),
+            (true, false) => self.sin_sum(f, s) + self.sin_sum(f, d),
+        }
+    }
+
+    /// Σ_i f φ_j φ_c, by basis index.
+    fn with_basis(&self, f: usize, j: usize, c: usize) -> f64 {
+        self.product(f, basis(j), basis(c))
+    }
+
+    /// Σ_i f φ_j dφ_c/dψ, by basis index: d(cos hψ)/dψ = −h sin hψ, d(sin hψ)/dψ = h cos hψ.
+    fn with_basis_derivative(&self, f: usize, j: usize, c: usize) -> f64 {
+        let (sin_c, hc) = basis(c);
+        let h = hc as f64;
+        if sin_c {
+            h * self.product(f, basis(j), (false, hc))
+        } else {
+            -h * self.product(f, basis(j), (true, hc))
+        }
+    }
 }
 
 impl Rotor {
@@ -117,19 +207,25 @@ impl Rotor {
         let mut flaps = [Flap::default(); LANES];
         let mut winds = Winds::default();
         let mut span = SpanSums::default();
+        let mut projections = Projections::new();
+        let derivatives = if torsion {
+            ALL_DERIVATIVES
+        } else {
+            FLAP_DERIVATIVES
+        };
         for first in (0..n).step_by(LANES) {
             let lanes = (n - first).min(LANES);
             for l in 0..lanes {
                 let i = first + l;
                 flaps[l] = self.flap_at_point(cond, flap, i, &mut phi[l], &mut dphi[l]);
-                let (c1, s1) = (self.cos_table[n + i], self.sin_table[n + i]);
+                let (c1, s1) = self.harmonic_at(i, 1);
                 winds.set(l, b, cond, c1, s1, &flaps[l]);
             }
             winds.fill_from_first(lanes);
             integrate_span::<JACOBIAN>(b, &d.stations, cond, &winds, &mut span);
             for l in 0..lanes {
                 let i = first + l;
-                let (c1, s1) = (self.cos_table[n + i], self.sin_table[n + i]);
+                let (c1, s1) = self.harmonic_at(i, 1);
                 let (f, phi, dphi) = (&flaps[l], &phi[l], &dphi[l]);
                 let sums = span.point(l, &winds, b, cond);
                 // Pointwise nonlinear centrifugal stiffness and its β-derivative.
@@ -158,13 +254,22 @@ impl Rotor {
                     for j in 0..nc {
                         out.d_residual_d_v[j] -= wphi[j] * sums.d_flap_moment[2];
                     }
-                    for c in 0..nc {
-                        let g = d_pointwise_d_beta * phi[c] + d_pointwise_d_dbeta * dphi[c];
-                        let jac: &mut [f64] = out.jacobian.as_mut_slice();
-                        for (jc, wj) in jac[c * N..c * N + nc].iter_mut().zip(&wphi) {
-                            *jc += wj * g;
-                        }
-                    }
+                    let dm = sums.d_pitch_moment;
+                    let values = [
+                        d_pointwise_d_beta,
+                        d_pointwise_d_dbeta,
+                        dm[0],
+                        dm[1],
+                        dm[3],
+                        sums.d_flap_moment_d_pitch,
+                    ];
+                    let row = i * self.table_harmonics;
+                    projections.add(
+                        &values,
+                        derivatives,
+                        &self.cos_table[row..=row + 2 * k],
+                        &self.sin_table[row..=row + 2 * k],
+                    );
                 }
                 out.thrust_n += inv_n * sums.thrust_n;
                 if JACOBIAN {
@@ -186,17 +291,6 @@ impl Rotor {
                         for j in 0..nc {
                             out.d_residual_d_v[nc + j] -= wphi[j] * dm[2];
                         }
-                        for c in 0..nc {
-                            let g = dm[0] * phi[c] + dm[1] * dphi[c];
-                            let (g_pitch, g_flap) =
-                                (dm[3] * phi[c], sums.d_flap_moment_d_pitch * phi[c]);
-                            let jac: &mut [f64] = out.jacobian.as_mut_slice();
-                            for j in 0..nc {
-                                jac[c * N + nc + j] -= wphi[j] * g;
-                                jac[(nc + c) * N + nc + j] -= wphi[j] * g_pitch;
-                                jac[(nc + c) * N + j] -= wphi[j] * g_flap;
-                            }
-                        }
                     }
                     if JACOBIAN {
                         for c in 0..nc {
@@ -214,7 +308,32 @@ impl Rotor {
                 }
             }
         }
+        if JACOBIAN {
+            // The rule's weights: 1/N on a₀'s row, 2/N on the others (as `wphi`).
+            let jac = &mut out.jacobian;
+            for j in 0..nc {
+                let w = if j == 0 { inv_n } else { 2.0 * inv_n };
+                for c in 0..nc {
+                    jac[(j, c)] += w
+                        * (projections.with_basis(0, j, c)
+                            + projections.with_basis_derivative(1, j, c));
+                    if torsion {
+                        jac[(nc + j, c)] -= w
+                            * (projections.with_basis(2, j, c)
+                                + projections.with_basis_derivative(3, j, c));
+                        jac[(nc + j, nc + c)] -= w * projections.with_basis(4, j, c);
+                        jac[(j, nc + c)] -= w * projections.with_basis(5, j, c);
+                    }
+                }
+            }
+        }
         out
+    }
+
+    /// cos hψ_i and sin hψ_i.
+    fn harmonic_at(&self, i: usize, h: usize) -> (f64, f64) {
+        let at = i * self.table_harmonics + h;
+        (self.cos_table[at], self.sin_table[at])
     }
 
     /// The flap state at azimuth point `i`, ψ_i = 2πi/N, and the basis functions φ (1, cos kψ,
@@ -227,13 +346,12 @@ impl Rotor {
         phi: &mut [f64; MAX_FLAP_COEFFICIENTS],
         dphi: &mut [f64; MAX_FLAP_COEFFICIENTS],
     ) -> Flap {
-        let n = self.data.quadrature.azimuth_points;
         phi[0] = 1.0;
         dphi[0] = 0.0;
         let (mut beta, mut dbeta, mut ddbeta) = (flap.coefficients[0], 0.0, 0.0);
         let mut elastic_pitch = flap.torsion[0];
         for h in 1..=flap.harmonics {
-            let (ch, sh) = (self.cos_table[h * n + i], self.sin_table[h * n + i]);
+            let (ch, sh) = self.harmonic_at(i, h);
             let hf = h as f64;
             phi[2 * h - 1] = ch;
             phi[2 * h] = sh;
