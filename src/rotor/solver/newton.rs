@@ -105,8 +105,6 @@ where
     pub(super) sweeps: usize,
     pub(super) jacobian_sweeps: usize,
     pub(super) converged: bool,
-    /// The factored Jacobian last built.
-    pub(super) linearization: Option<Linearization<N>>,
 }
 
 impl Rotor {
@@ -134,8 +132,10 @@ impl Rotor {
             sweeps: 0,
             jacobian_sweeps: 0,
             converged: false,
-            linearization: None,
         };
+        // The factored Jacobian last built; local, as a run's result does not need it (and
+        // with torsion it is tens of kilobytes to move).
+        let mut linearization: Option<Linearization<N>> = None;
         // The last two correction sizes, and whether the Jacobian must be rebuilt.
         let mut corrections = [f64::INFINITY; 2];
         let mut stale = true;
@@ -159,12 +159,12 @@ impl Rotor {
                 &run.cond,
                 need,
                 dv_dlambda,
-                &mut run.linearization,
+                &mut linearization,
             );
             run.sums = sums;
             run.sweeps += 1;
             run.jacobian_sweeps += usize::from(refresh);
-            let step = match (&x_r, &run.linearization) {
+            let step = match (&x_r, &linearization) {
                 (Some(x_r), Some(lin)) => self.newton_step(flow, &run.x, lin, &run.sums, x_r),
                 _ => None,
             };
@@ -222,10 +222,17 @@ impl Rotor {
         let mut x_r = [SVector::zeros(); MAX_DISTINCT_BLADES];
         let mut solved = true;
         if need.jacobian {
-            *linearization = Some(Linearization {
-                blocks: Default::default(),
-                schur: 0.0,
-            });
+            // Every block of this rotor's distinct blades is rebuilt below; storage already
+            // there is reused rather than cleared.
+            match linearization {
+                Some(lin) => lin.schur = 0.0,
+                None => {
+                    *linearization = Some(Linearization {
+                        blocks: Default::default(),
+                        schur: 0.0,
+                    })
+                }
+            }
         }
         for (u, d) in self.distinct.iter().enumerate() {
             let s = self.sweep::<N>(d, cond, &x.flaps[u], need);
