@@ -658,7 +658,7 @@ impl RotorSchedule {
                 tracks
                     .iter()
                     .zip(&model.rotors)
-                    .map(|(t, r)| t.predict(input.time_s, &r.controls(input.controls))),
+                    .map(|(t, r)| t.predict(input.time_s, &r.controls(input))),
             );
         };
         if !due {
@@ -686,7 +686,7 @@ impl RotorSchedule {
                     .map(|((r, s), sensitivity)| {
                         SolutionTrack::new(
                             input.time_s,
-                            r.controls(input.controls),
+                            r.controls(input),
                             *s,
                             sensitivity,
                         )
@@ -699,7 +699,7 @@ impl RotorSchedule {
                 .zip(&model.rotors)
                 .zip(solutions.iter())
             {
-                track.push(input.time_s, r.controls(input.controls), *s);
+                track.push(input.time_s, r.controls(input), *s);
             }
         }
     }

@@ -6,6 +6,7 @@
 //! solved first, lifting rotors before anti-torque rotors, and the lifting rotor's wake is
 //! handed to everything after it (TR 67-63 §7.6 downwash); then the airframe's parts.
 
+pub mod interference;
 mod spec;
 
 pub use spec::{
@@ -14,6 +15,7 @@ pub use spec::{
 };
 
 use crate::airframe::AirframePart;
+use interference::{InterferenceTarget, WakeInterference};
 use crate::component::{Component, ComponentInput, Outline, RotorWake};
 use crate::dynamics::{MassProperties, Wrench};
 use crate::geometry::ReferenceFrame;
@@ -47,6 +49,26 @@ pub struct Model {
     pub frame: ReferenceFrame,
     /// The pilot's seat in body axes relative to the c.g., m, if the file gives it.
     pub cockpit_body_m: Option<Vector3<f64>>,
+    /// Wake interference between named parts (`[[interference]]`, [`interference`]), in
+    /// file order.
+    pub interference: Vec<WakeInterference>,
+}
+
+/// The wakes each part of a model sees at one input ([`Model::wake_field`]), rotors then
+/// airframe in [`Model::parts`] order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WakeField {
+    pub rotors: Vec<SeenWake>,
+    pub airframe: Vec<SeenWake>,
+}
+
+/// What one part sees of the rotors' wakes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeenWake {
+    /// The wake its own downwash factor applies to (the last lifting rotor's before it).
+    pub rotor_wake: Option<RotorWake>,
+    /// The downwash of the `[[interference]]` on it, NED, m/s.
+    pub downwash_ned_m_s: Vector3<f64>,
 }
 
 /// One logged part of the aircraft: a rotor or a part of the airframe.
@@ -121,19 +143,140 @@ impl Model {
         self.rotors.iter().filter(move |r| r.role() == role)
     }
 
-    /// Number of dynamic states (Pitt-Peters inflow), in rotor order.
+    /// Number of dynamic states: the rotors' (Pitt-Peters inflow) in rotor order, then one per
+    /// lagged wake interference ([`interference`]) in file order.
     pub fn state_count(&self) -> usize {
+        self.rotor_state_count() + self.lagged_interference().count()
+    }
+
+    fn rotor_state_count(&self) -> usize {
         self.rotors.iter().map(|r| r.state_count()).sum()
     }
 
-    /// `<rotor>.<state>` names of all states.
-    pub fn state_names(&self) -> Vec<String> {
-        self.rotors
+    /// The interferences that carry a lag state, in file order.
+    fn lagged_interference(&self) -> impl Iterator<Item = &WakeInterference> {
+        self.interference
             .iter()
-            .flat_map(|r| {
-                r.state_names()
-                    .into_iter()
-                    .map(move |n| format!("{}.{n}", r.name()))
+            .filter(|e| e.lag_distance_m.is_some())
+    }
+
+    /// `<rotor>.<state>` names of all states, then `<target>.downwash_from_<source>_m_s` of
+    /// each lagged interference.
+    pub fn state_names(&self) -> Vec<String> {
+        let rotor_states = self.rotors.iter().flat_map(|r| {
+            r.state_names()
+                .into_iter()
+                .map(move |n| format!("{}.{n}", r.name()))
+        });
+        let lag_states = self.lagged_interference().map(|e| {
+            let target = match e.target {
+                InterferenceTarget::Rotor(i) => self.rotors[i].name(),
+                InterferenceTarget::Airframe(i) => self.airframe[i].name(),
+            };
+            format!(
+                "{target}.downwash_from_{}_m_s",
+                self.rotors[e.source].name()
+            )
+        });
+        rotor_states.chain(lag_states).collect()
+    }
+
+    /// Rotor `i`'s input at the aircraft's `input`, with `solved` the solutions of the rotors
+    /// before it: its own states, the wake of the last lifting rotor before it (TR 67-63 §7.6,
+    /// for its own downwash factor) and the downwash of every interference on it.
+    fn rotor_input<'a>(
+        &self,
+        i: usize,
+        input: &ComponentInput<'a>,
+        solved: &[RotorSolution],
+    ) -> ComponentInput<'a> {
+        let offset: usize = self.rotors[..i].iter().map(|r| r.state_count()).sum();
+        let states = if input.states.is_empty() {
+            &[][..]
+        } else {
+            &input.states[offset..offset + self.rotors[i].state_count()]
+        };
+        let rotor_wake = self.rotors[..i]
+            .iter()
+            .zip(solved)
+            .rfind(|(r, _)| r.role() == RotorRole::Lifting)
+            .map(|(_, s)| RotorComponent::wake(s))
+            .or(input.rotor_wake);
+        ComponentInput {
+            states,
+            rotor_wake,
+            wind_ned_m_s: input.wind_ned_m_s
+                + self.interference_wind_ned(InterferenceTarget::Rotor(i), input, solved),
+            ..*input
+        }
+    }
+
+    /// The downwash every interference on `target` adds to its air, NED, m/s: the sum of
+    /// K λ_i ΩR along body +z over the entries, each from its source's solution in `solved`
+    /// (or its lag state in `input.states`).
+    fn interference_wind_ned(
+        &self,
+        target: InterferenceTarget,
+        input: &ComponentInput,
+        solved: &[RotorSolution],
+    ) -> Vector3<f64> {
+        let downwash: f64 = self
+            .interference_downwash_m_s(input, solved)
+            .zip(&self.interference)
+            .filter(|(_, e)| e.target == target)
+            .map(|(w, _)| w)
+            .sum();
+        if downwash == 0.0 {
+            return Vector3::zeros();
+        }
+        input
+            .state
+            .attitude
+            .transform_vector(&Vector3::new(0.0, 0.0, downwash))
+    }
+
+    /// Each interference's downwash at its target, m/s positive down, file order: its lag
+    /// state when `input` carries the model's states, otherwise its source's present wake
+    /// (an entry whose source is not in `solved` yet delivers nothing).
+    fn interference_downwash_m_s<'s>(
+        &'s self,
+        input: &'s ComponentInput,
+        solved: &'s [RotorSolution],
+    ) -> impl Iterator<Item = f64> + 's {
+        let lag_states = input
+            .states
+            .get(self.rotor_state_count()..)
+            .unwrap_or(&[]);
+        let mut lag_index = 0;
+        self.interference.iter().map(move |e| {
+            if e.lag_distance_m.is_some() && !lag_states.is_empty() {
+                lag_index += 1;
+                return lag_states[lag_index - 1];
+            }
+            solved
+                .get(e.source)
+                .map_or(0.0, |s| e.downwash_m_s(&RotorComponent::wake(s)))
+        })
+    }
+
+    /// Each rotor's downwash angle from the interference on it at `input`, rotor order, rad:
+    /// atan(w/V) with w the downwash of every `[[interference]]` entry on it (positive down)
+    /// and V the airspeed at its hub (the handbook's ε_R of a tandem's rear rotor, TR 67-63
+    /// §10.2.1 step (i)).
+    pub fn interference_downwash_angles_rad(&self, input: &ComponentInput) -> Vec<f64> {
+        let mut solved = Vec::with_capacity(self.rotors.len());
+        self.solve_rotors(input, &mut solved);
+        let downwash: Vec<f64> = self.interference_downwash_m_s(input, &solved).collect();
+        (0..self.rotors.len())
+            .map(|i| {
+                let w: f64 = downwash
+                    .iter()
+                    .zip(&self.interference)
+                    .filter(|(_, e)| e.target == InterferenceTarget::Rotor(i))
+                    .map(|(w, _)| w)
+                    .sum();
+                let hub = self.rotors[i].rotor().data().hub_position_body_m;
+                w.atan2(input.relative_wind_at(hub).norm())
             })
             .collect()
     }
@@ -156,16 +299,10 @@ impl Model {
         solutions: &mut Vec<RotorSolution>,
     ) {
         solutions.clear();
-        let mut input = *input;
-        let all_states = input.states;
-        let mut offset = 0;
         for (i, r) in self.rotors.iter().enumerate() {
-            input.states = rotor_states(all_states, &mut offset, r.state_count());
+            let own = self.rotor_input(i, input, solutions);
             let start = hints.get(i).map_or(SolveStart::Cold, SolveStart::From);
-            let s = r.solve_from(&input, start);
-            if r.role() == RotorRole::Lifting {
-                input.rotor_wake = Some(RotorComponent::wake(&s));
-            }
+            let s = r.solve_from(&own, start);
             solutions.push(s);
         }
     }
@@ -174,15 +311,9 @@ impl Model {
     /// [`crate::rotor::SolutionTrack`]) moved to the blade-element conditions of `input`
     /// ([`RotorComponent::at_input`]), each rotor in the wake of the lifting rotors before it.
     pub fn rotors_at_input(&self, input: &ComponentInput, predicted: &mut [RotorSolution]) {
-        let mut input = *input;
-        let all_states = input.states;
-        let mut offset = 0;
-        for (r, s) in self.rotors.iter().zip(predicted.iter_mut()) {
-            input.states = rotor_states(all_states, &mut offset, r.state_count());
-            *s = r.at_input(&input, s);
-            if r.role() == RotorRole::Lifting {
-                input.rotor_wake = Some(RotorComponent::wake(s));
-            }
+        for i in 0..self.rotors.len() {
+            let own = self.rotor_input(i, input, &predicted[..i]);
+            predicted[i] = self.rotors[i].at_input(&own, &predicted[i]);
         }
     }
 
@@ -194,20 +325,11 @@ impl Model {
         input: &ComponentInput,
         solutions: &[RotorSolution],
     ) -> Vec<ControlSensitivity> {
-        let mut input = *input;
-        let all_states = input.states;
-        let mut offset = 0;
         self.rotors
             .iter()
             .zip(solutions)
-            .map(|(r, s)| {
-                input.states = rotor_states(all_states, &mut offset, r.state_count());
-                let sensitivity = r.control_sensitivity(&input, s);
-                if r.role() == RotorRole::Lifting {
-                    input.rotor_wake = Some(RotorComponent::wake(s));
-                }
-                sensitivity
-            })
+            .enumerate()
+            .map(|(i, (r, s))| r.control_sensitivity(&self.rotor_input(i, input, &solutions[..i]), s))
             .collect()
     }
 
@@ -218,6 +340,23 @@ impl Model {
             .zip(solutions)
             .rfind(|(r, _)| r.role() == RotorRole::Lifting)
             .map(|(_, s)| RotorComponent::wake(s))
+    }
+
+    /// Airframe part `i`'s input at the aircraft's `input` with all rotors `solved`: the last
+    /// lifting rotor's wake (for the part's own downwash factor) and the downwash of every
+    /// interference on it.
+    pub fn airframe_input<'a>(
+        &self,
+        i: usize,
+        input: &ComponentInput<'a>,
+        solved: &[RotorSolution],
+    ) -> ComponentInput<'a> {
+        ComponentInput {
+            rotor_wake: self.wake_of(solved).or(input.rotor_wake),
+            wind_ned_m_s: input.wind_ned_m_s
+                + self.interference_wind_ned(InterferenceTarget::Airframe(i), input, solved),
+            ..*input
+        }
     }
 
     /// The sum of all loads at one instant with the rotors' `solutions` given (one per rotor,
@@ -249,6 +388,61 @@ impl Model {
         parts
     }
 
+    /// The wakes every part sees at `input` ([`WakeField`]): what
+    /// [`Model::loads_by_part_in`] holds fixed.
+    pub fn wake_field(&self, input: &ComponentInput) -> WakeField {
+        let mut solutions = Vec::with_capacity(self.rotors.len());
+        self.solve_rotors(input, &mut solutions);
+        let rotor_inputs: Vec<ComponentInput> = (0..self.rotors.len())
+            .map(|i| self.rotor_input(i, input, &solutions[..i]))
+            .collect();
+        let airframe_inputs: Vec<ComponentInput> = (0..self.airframe.len())
+            .map(|i| self.airframe_input(i, input, &solutions))
+            .collect();
+        let seen = |part: &ComponentInput| SeenWake {
+            rotor_wake: part.rotor_wake,
+            downwash_ned_m_s: part.wind_ned_m_s - input.wind_ned_m_s,
+        };
+        WakeField {
+            rotors: rotor_inputs.iter().map(seen).collect(),
+            airframe: airframe_inputs.iter().map(seen).collect(),
+        }
+    }
+
+    /// Each part's loads at `input`, [`Model::parts`] order, every part in the wake `field`
+    /// gives it (taken at another input, a trim) instead of the wakes the rotors make at
+    /// `input`: a part's load in a frozen flow field, which is how the interference's share of a
+    /// derivative is told from the part's own ([`crate::linearize::derivatives_by_component`]).
+    pub fn loads_by_part_in(&self, input: &ComponentInput, field: &WakeField) -> Vec<Wrench> {
+        let mut scratch = Vec::new();
+        let mut parts = Vec::with_capacity(self.part_count());
+        let mut offset = 0;
+        let in_wake = |seen: &SeenWake, states| ComponentInput {
+            rotor_wake: seen.rotor_wake,
+            wind_ned_m_s: input.wind_ned_m_s + seen.downwash_ned_m_s,
+            states,
+            ..*input
+        };
+        for (r, seen) in self.rotors.iter().zip(&field.rotors) {
+            let n = r.state_count();
+            let states = if input.states.is_empty() {
+                &[][..]
+            } else {
+                &input.states[offset..offset + n]
+            };
+            offset += n;
+            let own = in_wake(seen, states);
+            let solution = r.solve(&own);
+            scratch.clear();
+            parts.push(r.loads_from(&own, &solution, false, &mut scratch));
+        }
+        for (a, seen) in self.airframe.iter().zip(&field.airframe) {
+            scratch.clear();
+            parts.push(a.loads(&in_wake(seen, input.states), &mut scratch));
+        }
+        parts
+    }
+
     /// Hands `each` every part's loads with its index in [`Model::parts`] order.
     fn each_load(
         &self,
@@ -260,19 +454,16 @@ impl Model {
     ) {
         let mut scratch = Vec::new();
         for (i, (r, s)) in self.rotors.iter().zip(solutions).enumerate() {
+            let own = self.rotor_input(i, input, &solutions[..i]);
             each(
                 i,
-                r.loads_from(input, s, periodic, slot(&mut telemetry, &mut scratch, i)),
+                r.loads_from(&own, s, periodic, slot(&mut telemetry, &mut scratch, i)),
             );
         }
-        let airframe_input = ComponentInput {
-            rotor_wake: self.wake_of(solutions).or(input.rotor_wake),
-            ..*input
-        };
         let first = self.rotors.len();
         for (i, a) in self.airframe.iter().enumerate() {
             let slot = slot(&mut telemetry, &mut scratch, first + i);
-            each(first + i, a.loads(&airframe_input, slot));
+            each(first + i, a.loads(&self.airframe_input(i, input, solutions), slot));
         }
     }
 
@@ -297,40 +488,61 @@ impl Model {
     }
 
     /// Quasi-static starting values of all states at `input` (whose `states` are ignored),
-    /// each rotor in the wake of the lifting rotors before it.
+    /// each rotor in the wake of the lifting rotors before it, each lag state at its source's
+    /// present downwash.
     pub fn initial_states(&self, input: &ComponentInput) -> Vec<f64> {
         let mut states = vec![0.0; self.state_count()];
-        let mut offset = 0;
-        let mut input = ComponentInput {
+        let input = ComponentInput {
             states: &[],
             ..*input
         };
-        for r in &self.rotors {
+        let mut solved = Vec::with_capacity(self.rotors.len());
+        let mut offset = 0;
+        for (i, r) in self.rotors.iter().enumerate() {
+            let own = self.rotor_input(i, &input, &solved);
             let n = r.state_count();
-            r.initial_states(&input, &mut states[offset..offset + n]);
+            r.initial_states(&own, &mut states[offset..offset + n]);
             offset += n;
+            // Only lifting rotors (listed first) have a wake to hand on.
             if r.role() == RotorRole::Lifting {
-                input.rotor_wake = Some(RotorComponent::wake(&r.solve(&input)));
+                solved.push(r.solve(&own));
             }
+        }
+        let instantaneous: Vec<f64> = self.interference_downwash_m_s(&input, &solved).collect();
+        for (state, (w, _)) in states[offset..].iter_mut().zip(
+            instantaneous
+                .iter()
+                .zip(&self.interference)
+                .filter(|(_, e)| e.lag_distance_m.is_some()),
+        ) {
+            *state = *w;
         }
         states
     }
 
     /// d(states)/dt of all states; `input.states` holds them all.
     pub fn state_derivative(&self, input: &ComponentInput, derivative: &mut [f64]) {
-        let all_states = input.states;
-        let mut input = *input;
+        let mut solved = Vec::with_capacity(self.rotors.len());
         let mut offset = 0;
-        for r in &self.rotors {
+        for (i, r) in self.rotors.iter().enumerate() {
+            let own = self.rotor_input(i, input, &solved);
             let n = r.state_count();
-            let start = offset;
-            input.states = rotor_states(all_states, &mut offset, n);
             if n > 0 {
-                r.state_derivative(&input, &mut derivative[start..start + n]);
+                r.state_derivative(&own, &mut derivative[offset..offset + n]);
             }
+            offset += n;
+            // Only lifting rotors (listed first) have a wake to hand on.
             if r.role() == RotorRole::Lifting {
-                input.rotor_wake = Some(RotorComponent::wake(&r.solve(&input)));
+                solved.push(r.solve(&own));
             }
+        }
+        let lag_states = &input.states[offset..];
+        for ((d, w), e) in derivative[offset..]
+            .iter_mut()
+            .zip(lag_states)
+            .zip(self.lagged_interference())
+        {
+            *d = e.lag_derivative(input, &RotorComponent::wake(&solved[e.source]), *w);
         }
     }
 }
@@ -347,14 +559,4 @@ fn slot<'a>(
     };
     v.clear();
     v
-}
-
-/// The next rotor's slice of the model's states, or empty when the caller passed none.
-fn rotor_states<'a>(all: &'a [f64], offset: &mut usize, count: usize) -> &'a [f64] {
-    if all.is_empty() {
-        return &[];
-    }
-    let slice = &all[*offset..*offset + count];
-    *offset += count;
-    slice
 }

@@ -27,7 +27,8 @@
 //! ```
 
 use super::Model;
-use crate::airframe::{AirframePart, ConstantLoad, TabulatedLoad};
+use super::interference::{InterferenceSpec, MAX_INTERFERENCE_ENTRIES, WakeInterference};
+use crate::airframe::{AirframePart, ConstantLoad, Downwash, TabulatedLoad};
 use crate::airframe::{FuselageSpec, LiftingSurfaceSpec};
 use crate::component::Component;
 use crate::dynamics::{MassProperties, Wrench};
@@ -65,6 +66,9 @@ pub struct AircraftSpec {
     pub cockpit: Option<PositionSpec>,
     #[serde(default)]
     pub components: Vec<ComponentSpec>,
+    /// Wake interference between named parts ([`super::interference`]).
+    #[serde(default)]
+    pub interference: Vec<InterferenceSpec>,
 }
 
 /// The aircraft's reference frame ([`crate::geometry`]).
@@ -356,6 +360,9 @@ impl AircraftSpec {
         // Lifting rotors first, their wake reaching everything after them (stable, so the
         // file's order is kept otherwise).
         rotors.sort_by_key(|r| r.role() != RotorRole::Lifting);
+        self.check_mixing(&rotors)?;
+        check_single_wake(&rotors, &airframe)?;
+        let interference = self.interference(&rotors, &airframe)?;
         self.control_rates
             .apply(&mut actuator_limits)
             .map_err(|e| e.within("control_rates"))?;
@@ -378,6 +385,95 @@ impl AircraftSpec {
             source_text,
             frame,
             cockpit_body_m,
+            interference,
         })
+    }
+
+    /// With any rotor's `mixing` written out, every pilot control must reach some rotor (a
+    /// control that moves nothing leaves the trim singular and the pilot without that axis).
+    fn check_mixing(&self, rotors: &[RotorComponent]) -> Result<(), KeyError> {
+        let Some(first) = self.components.iter().position(|c| match c {
+            ComponentSpec::MainRotor(s) | ComponentSpec::TailRotor(s) => s.mixing.is_some(),
+            _ => false,
+        }) else {
+            return Ok(());
+        };
+        for (column, channel) in Channel::ALL.iter().enumerate() {
+            if !rotors.iter().any(|r| r.mixing().uses(column)) {
+                return Err(KeyError::new(
+                    format!("components[{first}].mixing.matrix"),
+                    format!(
+                        "the pilot's `{}` reaches no rotor: no rotor's mixing has a non-zero \
+                         gain in its column ({}, counting from 0)",
+                        channel.name(),
+                        column
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn interference(
+        &self,
+        rotors: &[RotorComponent],
+        airframe: &[AirframePart],
+    ) -> Result<Vec<WakeInterference>, KeyError> {
+        if self.interference.len() > MAX_INTERFERENCE_ENTRIES {
+            return Err(KeyError::new(
+                "interference",
+                format!(
+                    "has {} entries; at most {MAX_INTERFERENCE_ENTRIES} are allowed",
+                    self.interference.len()
+                ),
+            ));
+        }
+        let rotor_names: Vec<(&str, bool)> = rotors
+            .iter()
+            .map(|r| (r.name(), r.role() == RotorRole::Lifting))
+            .collect();
+        let airframe_names: Vec<&str> = airframe.iter().map(|a| a.name()).collect();
+        self.interference
+            .iter()
+            .enumerate()
+            .map(|(i, e)| {
+                e.build(&rotor_names, &airframe_names)
+                    .map_err(|err| err.within(&format!("interference[{i}]")))
+            })
+            .collect()
+    }
+}
+
+/// A part's own `downwash` factor is on "the" lifting rotor's wake: with several lifting rotors
+/// that is ambiguous, and the wakes are named in `[[interference]]` instead.
+fn check_single_wake(rotors: &[RotorComponent], airframe: &[AirframePart]) -> Result<(), KeyError> {
+    let lifting = rotors
+        .iter()
+        .filter(|r| r.role() == RotorRole::Lifting)
+        .count();
+    if lifting < 2 {
+        return Ok(());
+    }
+    let none = Downwash::none();
+    let own = rotors
+        .iter()
+        .filter(|r| r.downwash() != &none)
+        .map(|r| r.name())
+        .chain(airframe.iter().filter_map(|a| match a {
+            AirframePart::Fuselage(f) if f.downwash != none => Some(a.name()),
+            AirframePart::LiftingSurface(s) if s.downwash != none => Some(a.name()),
+            _ => None,
+        }))
+        .next();
+    match own {
+        Some(name) => Err(KeyError::new(
+            "interference",
+            format!(
+                "the aircraft has {lifting} lifting rotors, so the `downwash` factor of \
+                 `{name}` does not say whose wake it is in: set it to 0 and name each wake on \
+                 it in `[[interference]]` (wake_of, on, factor)"
+            ),
+        )),
+        None => Ok(()),
     }
 }

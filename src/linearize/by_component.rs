@@ -21,13 +21,16 @@
 //! the difference from the full evaluation is the part's interference, summed over all parts
 //! into [`ComponentKind::Interference`]. A rotor that sits in another's wake (a tail rotor
 //! with a downwash factor, the rear rotor of a tandem) is split the same way.
+//!
+//! Each part's whole share is given by name as well ([`ComponentDerivatives::parts`]): the
+//! handbook's component contributions, which carry the interference on the part (TR 67-63
+//! §10.2.2.4: (X_u)_R = X_uR + X_αR ∂α_R/∂u).
 
 use super::derivatives::Derivatives;
 use super::jacobian::{StateEquation, differentiate};
 use super::{Linearization, LinearizeError, variables};
 use crate::aircraft::Model;
 use crate::airframe::{AirframePart, SurfaceOrientation};
-use crate::component::{Component, ComponentInput, RotorWake};
 use crate::dynamics::Wrench;
 use crate::rotor::{RotorComponent, RotorRole};
 use nalgebra::DMatrix;
@@ -105,6 +108,10 @@ impl ComponentKind {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ComponentDerivatives {
     pub shares: Vec<(ComponentKind, Option<Derivatives>)>,
+    /// Each part's share by name, [`Model::parts`] order: its whole load, the interference
+    /// on it included (so a tandem's front rotor, rear rotor and fuselage, as the handbook
+    /// splits its totals, TR 67-63 §10.2.2.4). They add up to the totals too.
+    pub parts: Vec<(String, Derivatives)>,
 }
 
 impl ComponentDerivatives {
@@ -140,63 +147,6 @@ fn kinds_present(model: &Model) -> [bool; 7] {
     present
 }
 
-/// The wake each rotor sees at `input` (the last lifting rotor's before it, as
-/// [`Model::solve_rotors`] hands it on), and the one the airframe sees.
-fn wakes_seen(
-    model: &Model,
-    input: &ComponentInput,
-) -> (Vec<Option<RotorWake>>, Option<RotorWake>) {
-    let mut solutions = Vec::with_capacity(model.rotors.len());
-    model.solve_rotors(input, &mut solutions);
-    let mut seen = Vec::with_capacity(model.rotors.len());
-    let mut wake = input.rotor_wake;
-    for (r, s) in model.rotors.iter().zip(&solutions) {
-        seen.push(wake);
-        if r.role() == RotorRole::Lifting {
-            wake = Some(RotorComponent::wake(s));
-        }
-    }
-    (seen, model.wake_of(&solutions).or(input.rotor_wake))
-}
-
-/// Every part's wrench at `input` with the wakes held at `trim_wakes` (per rotor, then the
-/// airframe's), [`Model::parts`] order.
-fn loads_in_trim_wake(
-    model: &Model,
-    input: &ComponentInput,
-    trim_wakes: &(Vec<Option<RotorWake>>, Option<RotorWake>),
-) -> Vec<Wrench> {
-    let mut scratch = Vec::new();
-    let mut parts = Vec::with_capacity(model.part_count());
-    let mut offset = 0;
-    for (r, wake) in model.rotors.iter().zip(&trim_wakes.0) {
-        let n = r.state_count();
-        let states = if input.states.is_empty() {
-            &[][..]
-        } else {
-            &input.states[offset..offset + n]
-        };
-        offset += n;
-        let own = ComponentInput {
-            rotor_wake: *wake,
-            states,
-            ..*input
-        };
-        let solution = r.solve(&own);
-        scratch.clear();
-        parts.push(r.loads_from(&own, &solution, false, &mut scratch));
-    }
-    let airframe_input = ComponentInput {
-        rotor_wake: trim_wakes.1,
-        ..*input
-    };
-    for a in &model.airframe {
-        scratch.clear();
-        parts.push(a.loads(&airframe_input, &mut scratch));
-    }
-    parts
-}
-
 fn components(w: &Wrench) -> [f64; 6] {
     let (f, m) = (w.force_n, w.moment_nm);
     [f.x, f.y, f.z, m.x, m.y, m.z]
@@ -218,7 +168,7 @@ pub fn derivatives_by_component(
     let steps: Vec<f64> = variables.iter().map(|v| v.1).collect();
     let n = f.state_count();
     let at_trim = f.perturbed(&vec![0.0; n], &[0.0; 4]);
-    let trim_wakes = wakes_seen(model, &f.input(&at_trim));
+    let trim_wakes = model.wake_field(&f.input(&at_trim));
     let part_kinds: Vec<ComponentKind> = model
         .rotors
         .iter()
@@ -229,7 +179,7 @@ pub fn derivatives_by_component(
     let shares = differentiate(&f, &steps, |p| {
         let input = f.input(p);
         let full = model.loads_by_part(&input);
-        let frozen = loads_in_trim_wake(model, &input, &trim_wakes);
+        let frozen = model.loads_by_part_in(&input, &trim_wakes);
         let mut by_kind = vec![0.0; 6 * kind_count];
         let interference = 6 * ComponentKind::Interference.index();
         for ((kind, full), frozen) in part_kinds.iter().zip(&full).zip(&frozen) {
@@ -240,6 +190,9 @@ pub fn derivatives_by_component(
                 by_kind[interference + k] += full[k] - frozen[k];
             }
         }
+        // Then each part's whole load, interference on it included: the handbook's component
+        // contributions (TR 67-63 §10.2.2.4, (X_u)_F, (X_u)_R, (X_u)_FUS).
+        by_kind.extend(full.iter().flat_map(components));
         by_kind
     })
     .map_err(|j| LinearizeError::NotFinite {
@@ -247,7 +200,19 @@ pub fn derivatives_by_component(
     })?;
     let kinds: Vec<_> = variables.iter().map(|v| (v.0.clone(), v.2)).collect();
     let present = kinds_present(model);
+    let parts = model
+        .parts()
+        .enumerate()
+        .map(|(j, part)| {
+            let rows: DMatrix<f64> = shares.rows(6 * (kind_count + j), 6).into_owned();
+            (
+                part.name().to_string(),
+                Derivatives::from_loads(&rows, &kinds, &lin.mass),
+            )
+        })
+        .collect();
     Ok(ComponentDerivatives {
+        parts,
         shares: ComponentKind::ALL
             .iter()
             .map(|&kind| {

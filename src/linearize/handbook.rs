@@ -141,9 +141,50 @@ impl HandbookLongitudinal {
     /// [`LinearSystem::residualize`]. Quasi-static models have no ẇ derivatives, so
     /// X_ẇ = Z_ẇ + m = M_ẇ = 0.
     pub fn from_linearization(lin: &Linearization) -> Self {
+        Self::from_system(&lin.system, &lin.mass)
+    }
+
+    /// [`Self::from_linearization`] with the first-order lag states `lags` (a tandem's rear
+    /// rotor in the front rotor's lagged wake, [`crate::aircraft::interference`]) folded into
+    /// the ẇ derivatives as the handbook takes its downwash lag (TR 67-63 §10.2.2.4, ∂α_R/∂ẇ).
+    ///
+    /// A lag state x_l with ẋ_l = (g(x) − x_l)/τ stands for g(t − τ) ≈ g − τ ġ. The
+    /// quasi-static part (x_l = g) is the residualized system ([`LinearSystem::residualize`]);
+    /// to first order in τ the rest is a force F_l x_l with x_l = −τ (∂g/∂w) ẇ, i.e.
+    /// F_ẇ = −F_l τ ∂g/∂w, with τ = −1/A_ll, ∂g/∂w = τ A_lw, and F_l = m A_ul, m A_wl, I_yy A_ql
+    /// (the handbook keeps the ẇ term only; the lag's u̇ and q̇ terms are dropped likewise).
+    pub fn from_linearization_with_lags(
+        lin: &Linearization,
+        lags: &[&str],
+    ) -> Result<Self, SystemError> {
+        let reduced = lin.system.residualize(lags)?;
+        let mut h = Self::from_system(&reduced, &lin.mass);
         let m = lin.mass.mass_kg;
         let iyy = lin.mass.inertia_kg_m2[(1, 1)];
-        let a = |row: &str, col: &str| lin.system.a_entry(row, col).unwrap_or(0.0);
+        for lag in lags {
+            let a = |row: &str, col: &str| {
+                lin.system
+                    .a_entry(row, col)
+                    .ok_or_else(|| SystemError::UnknownName {
+                        name: format!("{row}/{col}"),
+                        among: "states",
+                    })
+            };
+            let tau_s = -1.0 / a(lag, lag)?;
+            let dg_dw = tau_s * a(lag, "w")?;
+            h.x_w_dot -= m * a("u", lag)? * tau_s * dg_dw;
+            h.z_w_dot -= m * a("w", lag)? * tau_s * dg_dw;
+            h.m_w_dot -= iyy * a("q", lag)? * tau_s * dg_dw;
+        }
+        Ok(h)
+    }
+
+    /// The handbook's totals of a linear system of the aircraft with mass properties `mass`
+    /// (see [`Self::from_linearization`]).
+    pub fn from_system(system: &LinearSystem, mass: &crate::dynamics::MassProperties) -> Self {
+        let m = mass.mass_kg;
+        let iyy = mass.inertia_kg_m2[(1, 1)];
+        let a = |row: &str, col: &str| system.a_entry(row, col).unwrap_or(0.0);
         Self {
             x_u: m * a("u", "u"),
             x_u_dot: -m,

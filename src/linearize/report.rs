@@ -106,6 +106,10 @@ pub struct LinearizationReport {
     /// The same shares in Padfield's normalised form (X/m; L′, M/I_yy, N′), SI.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub derivatives_by_component_normalized: Option<Named<Option<NamedValues>>>,
+    /// Each part's whole share by its name (interference on it included), SI, part → (name →
+    /// value): a tandem's `front`, `rear` and `fuselage` (`--by-component`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub derivatives_by_part: Option<Named<NamedValues>>,
 }
 
 /// The augmented (SAS-on) system, reported: key `sas` of the JSON.
@@ -230,6 +234,7 @@ impl LinearizationReport {
             sas: None,
             derivatives_by_component: None,
             derivatives_by_component_normalized: None,
+            derivatives_by_part: None,
         }
     }
 
@@ -251,6 +256,16 @@ impl LinearizationReport {
         };
         self.derivatives_by_component = Some(table(|d| d.value_si));
         self.derivatives_by_component_normalized = Some(table(|d| d.normalized_si));
+        self.derivatives_by_part = Some(Named(
+            by_component
+                .parts
+                .iter()
+                .map(|(name, d)| {
+                    let values = d.list.iter().map(|x| (x.name.clone(), x.value_si));
+                    (name.clone(), Named(values.collect()))
+                })
+                .collect(),
+        ));
         self
     }
 }
@@ -340,7 +355,11 @@ impl fmt::Display for LinearizationReport {
             )?;
         }
         if let Some(shares) = &self.derivatives_by_component {
-            by_component(f, shares, &self.derivative_units)?;
+            by_component(f, "component", shares, &self.derivative_units)?;
+        }
+        if let Some(parts) = &self.derivatives_by_part {
+            let parts = Named(parts.0.iter().map(|(n, v)| (n.clone(), Some(v.clone()))).collect());
+            by_component(f, "part (interference on it included)", &parts, &self.derivative_units)?;
         }
         writeln!(f, "\nState matrix A (SI)")?;
         matrix(f, &self.a, &self.states, &self.states)?;
@@ -381,6 +400,7 @@ impl fmt::Display for LinearizationReport {
 /// aircraft has no part of are named as absent instead of printed as zero columns.
 fn by_component(
     f: &mut fmt::Formatter<'_>,
+    by_what: &str,
     shares: &Named<Option<NamedValues>>,
     units: &Named<DerivativeUnits>,
 ) -> fmt::Result {
@@ -397,7 +417,7 @@ fn by_component(
         .collect();
     writeln!(
         f,
-        "\nDerivatives by component (SI; each part's loads differenced with the same steps)"
+        "\nDerivatives by {by_what} (SI; each part's loads differenced with the same steps)"
     )?;
     if !absent.is_empty() {
         writeln!(f, "absent (no such part): {}", absent.join(", "))?;

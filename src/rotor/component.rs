@@ -13,7 +13,7 @@ use super::inflow::{InflowDistribution, pitt_peters_derivative};
 use super::solution::{HubLoad, RotorSolution};
 use super::solver::{InflowInput, Rotor, RotorControls, SolveStart};
 use super::track::{CONTROL_STEP_RAD, ControlSensitivity};
-use crate::airframe::Downwash;
+use crate::airframe::{Downwash, Table1};
 use crate::component::{
     BladeOutline, BladePitch, Component, ComponentInput, Outline, RotorOutline, RotorWake,
 };
@@ -53,37 +53,45 @@ pub enum InflowModel {
 pub const PITT_PETERS_STATES: [&str; 3] =
     ["inflow_lambda0", "inflow_lambda_sin", "inflow_lambda_cos"];
 
-/// The rotor's blade-pitch controls as a linear function of the pilot's four:
-/// (θ₀, B₁, A₁) = M (collective, longitudinal cyclic, lateral cyclic, pedal), all angles.
-/// A single-rotor helicopter's main rotor takes the first three as they are and its tail rotor
-/// takes the pedal as collective; a tandem mixes them (TR 67-63 §10.2).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The rotor's blade-pitch controls as a linear function of the pilot's four plus angles
+/// preset against airspeed: (θ₀, B₁, A₁) = M (collective, longitudinal cyclic, lateral cyclic,
+/// pedal) + p(V), all angles. A single-rotor helicopter's main rotor takes the first three as
+/// they are and its tail rotor takes the pedal as collective; a tandem mixes them and presets
+/// each rotor's longitudinal cyclic "as a function of speed" (TR 67-63 §10.2, p. 10.2-1).
+#[derive(Debug, Clone, PartialEq)]
 pub struct ControlMixing {
     /// Rows θ₀, B₁, A₁; columns collective, longitudinal cyclic, lateral cyclic, pedal.
     pub pilot_to_rotor: Matrix3x4<f64>,
+    /// Angles added to θ₀, B₁, A₁ against the aircraft's true airspeed (m/s), rad; `None`
+    /// adds nothing.
+    pub preset: [Option<Table1>; 3],
 }
 
 impl ControlMixing {
+    /// A mixing matrix with nothing preset.
+    pub fn from_matrix(pilot_to_rotor: Matrix3x4<f64>) -> Self {
+        Self {
+            pilot_to_rotor,
+            preset: [None, None, None],
+        }
+    }
+
     /// Collective, longitudinal and lateral cyclic straight to the rotor.
     pub fn main_rotor() -> Self {
-        Self {
-            pilot_to_rotor: Matrix3x4::new(
-                1.0, 0.0, 0.0, 0.0, //
-                0.0, 1.0, 0.0, 0.0, //
-                0.0, 0.0, 1.0, 0.0,
-            ),
-        }
+        Self::from_matrix(Matrix3x4::new(
+            1.0, 0.0, 0.0, 0.0, //
+            0.0, 1.0, 0.0, 0.0, //
+            0.0, 0.0, 1.0, 0.0,
+        ))
     }
 
     /// The pedal as collective, no cyclic.
     pub fn tail_rotor() -> Self {
-        Self {
-            pilot_to_rotor: Matrix3x4::new(
-                0.0, 0.0, 0.0, 1.0, //
-                0.0, 0.0, 0.0, 0.0, //
-                0.0, 0.0, 0.0, 0.0,
-            ),
-        }
+        Self::from_matrix(Matrix3x4::new(
+            0.0, 0.0, 0.0, 1.0, //
+            0.0, 0.0, 0.0, 0.0, //
+            0.0, 0.0, 0.0, 0.0,
+        ))
     }
 
     /// The usual mixing of a rotor of this role.
@@ -94,8 +102,13 @@ impl ControlMixing {
         }
     }
 
-    /// The rotor's controls for the pilot's `pitch`.
-    pub fn rotor_controls(&self, pitch: &BladePitch) -> RotorControls {
+    /// Whether the pilot's control `column` (0 collective … 3 pedal) moves this rotor's blades.
+    pub fn uses(&self, column: usize) -> bool {
+        (0..3).any(|r| self.pilot_to_rotor[(r, column)] != 0.0)
+    }
+
+    /// The rotor's controls for the pilot's `pitch` at true airspeed `airspeed_m_s`.
+    pub fn rotor_controls(&self, pitch: &BladePitch, airspeed_m_s: f64) -> RotorControls {
         let m = &self.pilot_to_rotor;
         let p = [
             pitch.collective_rad,
@@ -106,10 +119,14 @@ impl ControlMixing {
         // Written out so that a zero entry contributes nothing at all: the identity rows of the
         // single-rotor mixings give the pilot's angles bit for bit.
         let row = |r: usize| {
-            (0..4)
+            let mixed = (0..4)
                 .filter(|&c| m[(r, c)] != 0.0)
                 .map(|c| m[(r, c)] * p[c])
-                .fold(0.0, |a, b| a + b)
+                .fold(0.0, |a, b| a + b);
+            match &self.preset[r] {
+                Some(table) => mixed + table.eval(airspeed_m_s),
+                None => mixed,
+            }
         };
         RotorControls {
             collective_rad: row(0),
@@ -156,6 +173,12 @@ impl RotorComponent {
         self
     }
 
+    /// The same rotor with the pilot's controls reaching it through `mixing`.
+    pub fn with_mixing(mut self, mixing: ControlMixing) -> Self {
+        self.mixing = mixing;
+        self
+    }
+
     /// The same rotor in the lifting rotor's wake with interference factor `downwash`.
     pub fn with_downwash(mut self, downwash: Downwash) -> Self {
         self.downwash = downwash;
@@ -170,7 +193,7 @@ impl RotorComponent {
             role: self.role,
             rotor: Rotor::new(data)?,
             inflow: self.inflow,
-            mixing: self.mixing,
+            mixing: self.mixing.clone(),
             downwash: self.downwash.clone(),
         })
     }
@@ -190,10 +213,16 @@ impl RotorComponent {
     pub fn mixing(&self) -> &ControlMixing {
         &self.mixing
     }
+    /// Its exposure to the lifting rotor's wake through its own factor.
+    pub fn downwash(&self) -> &Downwash {
+        &self.downwash
+    }
 
-    /// This rotor's controls at the pilot's `pitch`.
-    pub fn controls(&self, pitch: &BladePitch) -> RotorControls {
-        self.mixing.rotor_controls(pitch)
+    /// This rotor's controls at the pilot's controls and the airspeed of `input` (the
+    /// aircraft's, at the c.g.: presets are scheduled on the flight condition).
+    pub fn controls(&self, input: &ComponentInput) -> RotorControls {
+        let airspeed_m_s = input.relative_wind_at(nalgebra::Vector3::zeros()).norm();
+        self.mixing.rotor_controls(input.controls, airspeed_m_s)
     }
 
     /// Azimuth of blade 0 at `time_s`, ψ₀ = Ω t (the governed rotor starts at ψ₀ = 0), rad,
@@ -263,9 +292,9 @@ impl RotorComponent {
         base: &RotorSolution,
     ) -> ControlSensitivity {
         let inflow = self.inflow_at(input);
+        let controls = self.controls(input);
         let input = self.in_wake(input);
         let motion = self.rotor.hub_motion(&input);
-        let controls = self.controls(input.controls);
         let moved = std::array::from_fn(|j| {
             let mut c = controls;
             match j {
@@ -283,11 +312,12 @@ impl RotorComponent {
     /// `input` ([`Rotor::at_conditions`]).
     pub fn at_input(&self, input: &ComponentInput, solution: &RotorSolution) -> RotorSolution {
         let inflow = self.inflow_at(input);
+        let controls = self.controls(input);
         let input = self.in_wake(input);
         self.rotor.at_conditions(
             solution,
             &self.rotor.hub_motion(&input),
-            &self.controls(input.controls),
+            &controls,
             inflow,
         )
     }
@@ -318,10 +348,11 @@ impl RotorComponent {
         inflow: InflowInput,
         start: SolveStart,
     ) -> RotorSolution {
+        let controls = self.controls(input);
         let input = self.in_wake(input);
         self.rotor.solve_from(
             &self.rotor.hub_motion(&input),
-            &self.controls(input.controls),
+            &controls,
             inflow,
             start,
         )
@@ -383,7 +414,7 @@ impl RotorComponent {
         telemetry: &mut Vec<f64>,
     ) -> Wrench {
         let hub = self.hub_load(solution, input.time_s, periodic);
-        let controls = self.controls(input.controls);
+        let controls = self.controls(input);
         self.push_telemetry(solution, &hub, &controls, input.time_s, telemetry);
         self.rotor.hub_wrench_at_cg(&hub)
     }

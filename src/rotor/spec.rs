@@ -40,17 +40,17 @@ pub use airfoil::AirfoilSpec;
 pub use blade::{BladeSpec, LOCK_NUMBER_REFERENCE_DENSITY_KG_M3};
 pub use quantities::{RotationalDamping, RotationalStiffness};
 
-use super::component::{InflowModel, RotorComponent, RotorRole};
+use super::component::{ControlMixing, InflowModel, RotorComponent, RotorRole};
 use super::data::{
     GroundEffect, HubLoads, Orientation, Quadrature, Rotation, RotorData, SectionModel,
     SolverSettings, ThrustSide, TorsionDynamics,
 };
-use crate::airframe::Downwash;
-use crate::airframe::DownwashSpec;
+use crate::airframe::{Breakpoints, Downwash, DownwashSpec, Table1};
 use crate::geometry::{PositionSpec, ReferenceFrame};
 use crate::input::KeyError;
 use crate::units::{Angle, AngularVelocity, Length, Velocity};
 use blade::{RotorContext, resolve_blade};
+use nalgebra::Matrix3x4;
 use serde::Deserialize;
 
 /// Quadrature point counts; any left out take the rotor kind's default.
@@ -146,10 +146,144 @@ pub struct RotorSpec {
     pub solver: Option<SolverSpec>,
     #[serde(default)]
     pub ground_effect: Option<GroundEffectSpec>,
+    /// How the pilot's controls reach this rotor's blades ([`MixingSpec`]); default: a main
+    /// rotor takes collective and cyclic as they are, a tail rotor the pedal as collective.
+    #[serde(default)]
+    pub mixing: Option<MixingSpec>,
     /// Tail rotor only: its exposure to the main-rotor wake, `{ factor = 1.0 }` (handbook
     /// §7.6 K_FTR) or a factor against wake skew; default outside the wake.
     #[serde(default)]
     pub downwash: Option<DownwashSpec>,
+}
+
+/// A rotor's control mixing as written: the rotor's (θ₀, B₁, A₁) = `matrix` × (collective,
+/// lon_cyclic, lat_cyclic, pedal) + the `preset` angles against airspeed. For a tandem's front
+/// rotor (TR 67-63 §10.2, p. 10.2-1: longitudinal control by differential collective, front
+/// down for nose-down; directional control by differential lateral cyclic; B₁ preset):
+///
+/// ```toml
+/// [components.mixing]
+/// matrix = [[1, -1, 0, 0],    # θ₀ = collective − longitudinal
+///           [0,  0, 0, 0],    # B₁ only preset
+///           [0,  0, 1, 1]]    # A₁ = lateral + pedal
+/// preset = { airspeed = ["0 ft/s", "300 ft/s"], lon_cyclic = ["3 deg", "3 deg"] }
+/// ```
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MixingSpec {
+    /// Three rows (θ₀, B₁, A₁) of four gains (collective, lon_cyclic, lat_cyclic, pedal),
+    /// rotor angle per pilot angle.
+    pub matrix: Vec<Vec<f64>>,
+    #[serde(default)]
+    pub preset: Option<PresetSpec>,
+}
+
+/// Rotor angles added against the aircraft's true airspeed, interpolated linearly and held at
+/// the ends; each row optional, all of the airspeed table's length.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PresetSpec {
+    pub airspeed: Vec<Velocity>,
+    #[serde(default)]
+    pub collective: Option<Vec<Angle>>,
+    #[serde(default)]
+    pub lon_cyclic: Option<Vec<Angle>>,
+    #[serde(default)]
+    pub lat_cyclic: Option<Vec<Angle>>,
+}
+
+/// The most breakpoints a preset table may have (a schedule over the flight envelope needs a
+/// few dozen; the bound keeps a mistyped table from allocating without limit).
+pub const MAX_PRESET_BREAKPOINTS: usize = 256;
+
+impl MixingSpec {
+    /// The validated mixing; errors keyed relative to `mixing`.
+    pub fn build(&self) -> Result<ControlMixing, KeyError> {
+        const ROWS: [&str; 3] = ["collective (theta0)", "lon_cyclic (B1)", "lat_cyclic (A1)"];
+        if self.matrix.len() != 3 {
+            return Err(KeyError::new(
+                "matrix",
+                format!(
+                    "has {} rows; it needs 3 (theta0, B1, A1 of the rotor), each of 4 gains \
+                     (collective, lon_cyclic, lat_cyclic, pedal)",
+                    self.matrix.len()
+                ),
+            ));
+        }
+        let mut m = Matrix3x4::zeros();
+        for (r, row) in self.matrix.iter().enumerate() {
+            if row.len() != 4 {
+                return Err(KeyError::new(
+                    format!("matrix[{r}]"),
+                    format!(
+                        "the {} row has {} gains; it needs 4 (collective, lon_cyclic, \
+                         lat_cyclic, pedal)",
+                        ROWS[r],
+                        row.len()
+                    ),
+                ));
+            }
+            for (c, gain) in row.iter().enumerate() {
+                if !gain.is_finite() {
+                    return Err(KeyError::new(
+                        format!("matrix[{r}][{c}]"),
+                        "must be a finite number",
+                    ));
+                }
+                m[(r, c)] = *gain;
+            }
+        }
+        let mut mixing = ControlMixing::from_matrix(m);
+        if let Some(p) = &self.preset {
+            mixing.preset = p.build().map_err(|e| e.within("preset"))?;
+        }
+        Ok(mixing)
+    }
+}
+
+impl PresetSpec {
+    fn build(&self) -> Result<[Option<Table1>; 3], KeyError> {
+        if self.airspeed.len() > MAX_PRESET_BREAKPOINTS {
+            return Err(KeyError::new(
+                "airspeed",
+                format!(
+                    "has {} breakpoints; at most {MAX_PRESET_BREAKPOINTS} are allowed",
+                    self.airspeed.len()
+                ),
+            ));
+        }
+        let x = Breakpoints::new(self.airspeed.iter().map(|v| v.si()).collect())
+            .map_err(|e| e.within("airspeed"))?;
+        let rows = [
+            ("collective", &self.collective),
+            ("lon_cyclic", &self.lon_cyclic),
+            ("lat_cyclic", &self.lat_cyclic),
+        ];
+        if rows.iter().all(|(_, r)| r.is_none()) {
+            return Err(KeyError::new(
+                "",
+                "presets nothing: give `collective`, `lon_cyclic` or `lat_cyclic` angles",
+            ));
+        }
+        let mut tables = [None, None, None];
+        for (i, (key, row)) in rows.iter().enumerate() {
+            if let Some(angles) = row {
+                if angles.len() != x.len() {
+                    return Err(KeyError::new(
+                        *key,
+                        format!(
+                            "has {} angles but `airspeed` has {} breakpoints",
+                            angles.len(),
+                            x.len()
+                        ),
+                    ));
+                }
+                let y = angles.iter().map(|a| a.si()).collect();
+                tables[i] = Some(Table1::new(x.clone(), y).map_err(|e| e.within(key))?);
+            }
+        }
+        Ok(tables)
+    }
 }
 
 /// The two uses of a [`RotorSpec`].
@@ -206,9 +340,14 @@ impl RotorSpec {
             Some(d) => d.build().map_err(|e| e.within("downwash"))?,
             None => Downwash::none(),
         };
+        let mixing = match &self.mixing {
+            Some(m) => m.build().map_err(|e| e.within("mixing"))?,
+            None => ControlMixing::for_role(role),
+        };
         Ok(RotorComponent::new(self.name.clone(), role, data)
             .map_err(map_data_key)?
             .with_inflow(self.inflow.unwrap_or_default())
+            .with_mixing(mixing)
             .with_downwash(downwash))
     }
 

@@ -3,9 +3,10 @@
 
 use super::TrimPoint;
 use crate::aircraft::Model;
-use crate::component::{BladePitch, ComponentInput};
+use crate::component::ComponentInput;
 use crate::rotor::{Rotation, RotorComponent, RotorRole};
 use serde::Serialize;
+use std::collections::BTreeMap;
 use std::fmt;
 
 /// One trim, reported. Angles in degrees, forces in N, torque in N·m, power in kW (the keys
@@ -58,6 +59,44 @@ pub struct TrimReport {
     pub iterations: usize,
     /// Largest residual body acceleration, in g (angular ones as the linear acceleration at 1 m).
     pub residual_g: f64,
+    /// Every rotor's trim by name (both rotors of a tandem; the main and tail rotor).
+    pub rotors: BTreeMap<String, RotorTrim>,
+}
+
+/// One rotor at the trim, in the handbook's quantities (TR 67-63 §10.2.1 Table VI). Angles in
+/// degrees, forces in N, torque in N·m, power in kW.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RotorTrim {
+    /// `lifting` or `anti_torque`.
+    pub role: &'static str,
+    /// The rotor's own θ₀, B₁, A₁ after the control mixing (presets included).
+    pub collective_deg: f64,
+    pub theta75_deg: f64,
+    pub lon_cyclic_deg: f64,
+    pub lat_cyclic_deg: f64,
+    /// Flapping relative to the shaft, β = a₀ − a₁ cos ψ − b₁ sin ψ, and a₁, b₁ relative to
+    /// the no-feathering axis ([`no_feathering_flapping`]).
+    pub a0_deg: f64,
+    pub a1_deg: f64,
+    pub b1_deg: f64,
+    pub a1_nfa_deg: f64,
+    pub b1_nfa_deg: f64,
+    pub inflow_ratio: f64,
+    pub mu: f64,
+    /// α_c, the disc's angle of attack in the air it sees (interference included).
+    pub disc_angle_of_attack_deg: f64,
+    /// The downwash of other rotors' wakes on it (ε_R of a tandem's rear rotor): the angle
+    /// its [`crate::aircraft::interference`] turns the air at its hub through, positive down.
+    pub downwash_deg: f64,
+    pub thrust_n: f64,
+    pub h_force_n: f64,
+    pub y_force_n: f64,
+    /// The hub force normal to the flight path (up positive) and along it (aft positive): the
+    /// handbook's L and D of each rotor.
+    pub lift_n: f64,
+    pub drag_n: f64,
+    pub torque_nm: f64,
+    pub power_kw: f64,
 }
 
 /// Telemetry value `field` of the first rotor with `role`, NaN if there is none (the rotors'
@@ -78,7 +117,7 @@ fn telemetry(model: &Model, slots: &[Vec<f64>], role: RotorRole, field: &str) ->
 }
 
 /// Longitudinal and lateral flapping (a₁, b₁) relative to the no-feathering axis, rad, from
-/// the hub-plane flapping of `rotor` at the pilot's `pitch`.
+/// the hub-plane flapping of `rotor` at the pilot's controls and airspeed of `input`.
 ///
 /// The blade pitch is θ = θ₀ − A₁ cos ψ − B₁ sin ψ − tan δ₃ (β − β_p) (TR 67-63 List of
 /// Symbols, A₁, B₁; the δ₃ coupling of [`crate::rotor`]), so with β = a₀ − a₁ cos ψ −
@@ -91,11 +130,11 @@ fn telemetry(model: &Model, slots: &[Vec<f64>], role: RotorRole, field: &str) ->
 /// flapping is reported in its mirrored frame, where its lateral cyclic enters as −A₁.
 pub fn no_feathering_flapping(
     rotor: &RotorComponent,
-    pitch: &BladePitch,
+    input: &ComponentInput,
     a1_rad: f64,
     b1_rad: f64,
 ) -> (f64, f64) {
-    let controls = rotor.controls(pitch);
+    let controls = rotor.controls(input);
     let data = rotor.rotor().data();
     let mirror = if data.rotation == Rotation::Clockwise {
         -1.0
@@ -129,11 +168,12 @@ impl TrimReport {
                 .map_or((f64::NAN, f64::NAN), |r| {
                     no_feathering_flapping(
                         r,
-                        c,
+                        &input,
                         main("a1_deg").to_radians(),
                         main("b1_deg").to_radians(),
                     )
                 });
+        let rotors = rotor_trims(model, &input, &slots, point.alpha_rad);
         let main_power_kw = main("power_w") / 1000.0;
         let tail_power_kw = tail("power_w") / 1000.0;
         let cond = &point.condition;
@@ -179,8 +219,72 @@ impl TrimReport {
                 .iter()
                 .fold(0.0_f64, |m, a| m.max(a.abs()))
                 / gravity_m_s2,
+            rotors,
         }
     }
+}
+
+/// Every rotor's [`RotorTrim`] at `input`, `slots` the model's telemetry there, `alpha_rad`
+/// the angle of attack of the flight path.
+fn rotor_trims(
+    model: &Model,
+    input: &ComponentInput,
+    slots: &[Vec<f64>],
+    alpha_rad: f64,
+) -> BTreeMap<String, RotorTrim> {
+    let wrenches = model.loads_by_part(input);
+    let downwash = model.interference_downwash_angles_rad(input);
+    model
+        .rotors
+        .iter()
+        .zip(slots)
+        .zip(wrenches.iter().zip(downwash))
+        .map(|((r, values), (wrench, downwash_rad))| {
+            let fields = r.telemetry_fields();
+            let get = |name: &str| {
+                fields
+                    .iter()
+                    .position(|f| f == name)
+                    .map_or(f64::NAN, |i| values[i])
+            };
+            let controls = r.controls(input);
+            let (a1_nfa, b1_nfa) = no_feathering_flapping(
+                r,
+                input,
+                get("a1_deg").to_radians(),
+                get("b1_deg").to_radians(),
+            );
+            let f = wrench.force_n;
+            let (sin_a, cos_a) = alpha_rad.sin_cos();
+            let trim = RotorTrim {
+                role: match r.role() {
+                    RotorRole::Lifting => "lifting",
+                    RotorRole::AntiTorque => "anti_torque",
+                },
+                collective_deg: controls.collective_rad.to_degrees(),
+                theta75_deg: get("collective_75_deg"),
+                lon_cyclic_deg: controls.lon_cyclic_rad.to_degrees(),
+                lat_cyclic_deg: controls.lat_cyclic_rad.to_degrees(),
+                a0_deg: get("a0_deg"),
+                a1_deg: get("a1_deg"),
+                b1_deg: get("b1_deg"),
+                a1_nfa_deg: a1_nfa.to_degrees(),
+                b1_nfa_deg: b1_nfa.to_degrees(),
+                inflow_ratio: get("inflow_ratio"),
+                mu: get("advance_ratio"),
+                disc_angle_of_attack_deg: get("disc_angle_of_attack_deg"),
+                downwash_deg: downwash_rad.to_degrees(),
+                thrust_n: get("thrust_n"),
+                h_force_n: get("h_force_n"),
+                y_force_n: get("y_force_n"),
+                lift_n: f.x * sin_a - f.z * cos_a,
+                drag_n: -(f.x * cos_a + f.z * sin_a),
+                torque_nm: get("torque_nm"),
+                power_kw: get("power_w") / 1000.0,
+            };
+            (r.name().to_string(), trim)
+        })
+        .collect()
 }
 
 impl fmt::Display for TrimReport {
@@ -236,6 +340,30 @@ impl fmt::Display for TrimReport {
             "  tail rotor  thrust {:.1} N, torque {:.1} N*m, power {:.1} kW",
             self.tail_rotor_thrust_n, self.tail_rotor_torque_nm, self.tail_rotor_power_kw
         )?;
+        if self.rotors.len() > 1 {
+            for (name, r) in &self.rotors {
+                writeln!(
+                    f,
+                    "  rotor {name}: theta0 {:.3} deg (theta75 {:.3} deg), B1 {:.3} deg, A1 {:.3} deg; a0 {:.3} deg, a1 {:.3} deg, b1 {:.3} deg (shaft); lambda {:.5}, mu {:.4}, alpha_c {:.3} deg, downwash {:.3} deg; lift {:.1} N, drag {:.1} N, thrust {:.1} N, torque {:.1} N*m, power {:.1} kW",
+                    r.collective_deg,
+                    r.theta75_deg,
+                    r.lon_cyclic_deg,
+                    r.lat_cyclic_deg,
+                    r.a0_deg,
+                    r.a1_deg,
+                    r.b1_deg,
+                    r.inflow_ratio,
+                    r.mu,
+                    r.disc_angle_of_attack_deg,
+                    r.downwash_deg,
+                    r.lift_n,
+                    r.drag_n,
+                    r.thrust_n,
+                    r.torque_nm,
+                    r.power_kw
+                )?;
+            }
+        }
         writeln!(f, "  total power {:.1} kW", self.power_kw)?;
         write!(
             f,
