@@ -27,14 +27,16 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 use toml::{Table, Value};
 
-const SCENARIOS: [&str; 4] = [
+const SCENARIOS: [&str; 5] = [
     "scenarios/handbook-b1c-pulse.toml",
+    "scenarios/handbook-tandem-pulse.toml",
     "scenarios/handbook-a1c-pulse.toml",
     "scenarios/uh60a-tip-loss-48.toml",
     "scenarios/uh60a-rtvib-tip-loss-48.toml",
 ];
-const AIRCRAFT: [&str; 5] = [
+const AIRCRAFT: [&str; 6] = [
     "handbook-sample.toml",
+    "handbook-tandem.toml",
     "uh60a.toml",
     "uh60a-rtvib.toml",
     "bo105.toml",
