@@ -684,12 +684,7 @@ impl RotorSchedule {
                     .zip(solutions.iter())
                     .zip(sensitivities)
                     .map(|((r, s), sensitivity)| {
-                        SolutionTrack::new(
-                            input.time_s,
-                            r.controls(input),
-                            *s,
-                            sensitivity,
-                        )
+                        SolutionTrack::new(input.time_s, r.controls(input), *s, sensitivity)
                     }),
             );
         } else {

@@ -95,7 +95,10 @@ impl InterferenceSpec {
         if !rotors[source].1 {
             return Err(KeyError::new(
                 "wake_of",
-                format!("`{}` is not a lifting rotor: only a lifting rotor's wake is modelled", self.wake_of),
+                format!(
+                    "`{}` is not a lifting rotor: only a lifting rotor's wake is modelled",
+                    self.wake_of
+                ),
             ));
         }
         let target = if let Some(i) = rotors.iter().position(|(n, _)| *n == self.on) {
@@ -119,7 +122,12 @@ impl InterferenceSpec {
                 format!(
                     "names no part of the aircraft: `{}` (parts: {})",
                     self.on,
-                    list(rotors.iter().map(|(n, _)| *n).chain(airframe.iter().copied()))
+                    list(
+                        rotors
+                            .iter()
+                            .map(|(n, _)| *n)
+                            .chain(airframe.iter().copied())
+                    )
                 ),
             ));
         };

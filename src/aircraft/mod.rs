@@ -15,7 +15,6 @@ pub use spec::{
 };
 
 use crate::airframe::AirframePart;
-use interference::{InterferenceTarget, WakeInterference};
 use crate::component::{Component, ComponentInput, Outline, RotorWake};
 use crate::dynamics::{MassProperties, Wrench};
 use crate::geometry::ReferenceFrame;
@@ -23,6 +22,7 @@ use crate::input::InputError;
 use crate::inputs::ActuatorLimits;
 use crate::rotor::{ControlSensitivity, RotorComponent, RotorRole, RotorSolution, SolveStart};
 use crate::sas::Sas;
+use interference::{InterferenceTarget, WakeInterference};
 use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
 
@@ -243,10 +243,7 @@ impl Model {
         input: &'s ComponentInput,
         solved: &'s [RotorSolution],
     ) -> impl Iterator<Item = f64> + 's {
-        let lag_states = input
-            .states
-            .get(self.rotor_state_count()..)
-            .unwrap_or(&[]);
+        let lag_states = input.states.get(self.rotor_state_count()..).unwrap_or(&[]);
         let mut lag_index = 0;
         self.interference.iter().map(move |e| {
             if e.lag_distance_m.is_some() && !lag_states.is_empty() {
@@ -329,7 +326,9 @@ impl Model {
             .iter()
             .zip(solutions)
             .enumerate()
-            .map(|(i, (r, s))| r.control_sensitivity(&self.rotor_input(i, input, &solutions[..i]), s))
+            .map(|(i, (r, s))| {
+                r.control_sensitivity(&self.rotor_input(i, input, &solutions[..i]), s)
+            })
             .collect()
     }
 
@@ -463,7 +462,10 @@ impl Model {
         let first = self.rotors.len();
         for (i, a) in self.airframe.iter().enumerate() {
             let slot = slot(&mut telemetry, &mut scratch, first + i);
-            each(first + i, a.loads(&self.airframe_input(i, input, solutions), slot));
+            each(
+                first + i,
+                a.loads(&self.airframe_input(i, input, solutions), slot),
+            );
         }
     }
 

@@ -358,8 +358,19 @@ impl fmt::Display for LinearizationReport {
             by_component(f, "component", shares, &self.derivative_units)?;
         }
         if let Some(parts) = &self.derivatives_by_part {
-            let parts = Named(parts.0.iter().map(|(n, v)| (n.clone(), Some(v.clone()))).collect());
-            by_component(f, "part (interference on it included)", &parts, &self.derivative_units)?;
+            let parts = Named(
+                parts
+                    .0
+                    .iter()
+                    .map(|(n, v)| (n.clone(), Some(v.clone())))
+                    .collect(),
+            );
+            by_component(
+                f,
+                "part (interference on it included)",
+                &parts,
+                &self.derivative_units,
+            )?;
         }
         writeln!(f, "\nState matrix A (SI)")?;
         matrix(f, &self.a, &self.states, &self.states)?;

@@ -314,12 +314,8 @@ impl RotorComponent {
         let inflow = self.inflow_at(input);
         let controls = self.controls(input);
         let input = self.in_wake(input);
-        self.rotor.at_conditions(
-            solution,
-            &self.rotor.hub_motion(&input),
-            &controls,
-            inflow,
-        )
+        self.rotor
+            .at_conditions(solution, &self.rotor.hub_motion(&input), &controls, inflow)
     }
 
     /// How the inflow is found at `input`: from this rotor's Pitt-Peters states in
@@ -350,12 +346,8 @@ impl RotorComponent {
     ) -> RotorSolution {
         let controls = self.controls(input);
         let input = self.in_wake(input);
-        self.rotor.solve_from(
-            &self.rotor.hub_motion(&input),
-            &controls,
-            inflow,
-            start,
-        )
+        self.rotor
+            .solve_from(&self.rotor.hub_motion(&input), &controls, inflow, start)
     }
 
     /// Quasi-static starting values of the states at `input`: the momentum-theory inflow,

@@ -45,8 +45,8 @@ pub use quadrature::{gauss_legendre, gauss_legendre_on};
 pub use solution::{BladeFlap, HubLoad, RotorSolution};
 pub use solver::{HubMotion, InflowInput, Rotor, RotorControls, SolveStart};
 pub use spec::{
-    AirfoilSpec, BladeSpec, GroundEffectSpec, LOCK_NUMBER_REFERENCE_DENSITY_KG_M3, MAX_PRESET_BREAKPOINTS,
-    MixingSpec, PresetSpec, QuadratureSpec,
-    RotationalDamping, RotationalStiffness, RotorKind, RotorSpec, SolverSpec,
+    AirfoilSpec, BladeSpec, GroundEffectSpec, LOCK_NUMBER_REFERENCE_DENSITY_KG_M3,
+    MAX_PRESET_BREAKPOINTS, MixingSpec, PresetSpec, QuadratureSpec, RotationalDamping,
+    RotationalStiffness, RotorKind, RotorSpec, SolverSpec,
 };
 pub use track::{CONTROL_STEP_RAD, ControlSensitivity, SolutionTrack};

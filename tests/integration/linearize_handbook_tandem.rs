@@ -83,9 +83,19 @@ fn handbook_tandem_longitudinal_derivatives_and_roots_against_table_vii() {
     // of the front rotor's term alone is 1 260; ±1 300.
     ok &= check("M_w (lb-s)", h.m_w, 4150.0, 1300.0);
     // M_θ̇ is Σ −x Z_θ̇ and the hub moments, the lift slopes times x²: ±15 %.
-    ok &= check("M_q (ft-lb-s/rad)", h.m_theta_dot, -455_000.0, 0.15 * 455_000.0);
+    ok &= check(
+        "M_q (ft-lb-s/rad)",
+        h.m_theta_dot,
+        -455_000.0,
+        0.15 * 455_000.0,
+    );
     // Z_θ̇ = (W/g)V₀ + Z_q, the first exact: ±3 % (Z_q is 10 700 − 10 700 in the handbook).
-    ok &= check("Z_thetadot (lb-s/rad)", h.z_theta_dot, 183_000.0, 0.03 * 183_000.0);
+    ok &= check(
+        "Z_thetadot (lb-s/rad)",
+        h.z_theta_dot,
+        183_000.0,
+        0.03 * 183_000.0,
+    );
     // Z_θ = −W sin θ₀: the trim attitude (helidyn 2.05°, the handbook's α = 1.71°, both within
     // the trim test's ±1°) sets it; ±1° of θ is ±497 lb/rad.
     ok &= check("Z_theta (lb/rad)", h.z_theta, -849.0, 497.0);
@@ -94,10 +104,20 @@ fn handbook_tandem_longitudinal_derivatives_and_roots_against_table_vii() {
     // lags ε behind α, so ∂α_R/∂α̇ = +τ ∂ε_R/∂α, as the downwash lag of a tail, Etkin 1972).
     // Against −700: ±35 %, the product of the lift-slope spread (12 %) and that of ∂ε_R/∂α
     // (0.275 against the charts' 0.35, 21 %, the other test), with the hub arm exact.
-    ok &= check("M_wdot (lb-s^2), lag sign reversed", h.m_w_dot, -700.0, 0.35 * 700.0);
+    ok &= check(
+        "M_wdot (lb-s^2), lag sign reversed",
+        h.m_w_dot,
+        -700.0,
+        0.35 * 700.0,
+    );
     // Z_ẇ = −W/g − (Z_ẇ)_R: −885 − 35.9 with the reversed sign; the mass is exact, the lag
     // term as M_ẇ: ±0.35 × 35.9 = ±13.
-    ok &= check("Z_wdot (lb-s^2/ft), lag sign reversed", h.z_w_dot, -885.0 - 35.9, 13.0);
+    ok &= check(
+        "Z_wdot (lb-s^2/ft), lag sign reversed",
+        h.z_w_dot,
+        -885.0 - 35.9,
+        13.0,
+    );
 
     // The component contributions (§10.2.2.4): each part's share, the interference on it
     // included, with the lag state folded in quasi-statically (x_lag = w_lag(w)).
@@ -116,23 +136,68 @@ fn handbook_tandem_longitudinal_derivatives_and_roots_against_table_vii() {
     let moment_per_velocity = 1.0 / LBF_N;
     // Z_w by part: −541, −355, −23.3 (§10.2.2.4). The rear's −546 × 0.65 carries
     // ∂α_R/∂α = 1 − ∂ε_R/∂α: ±15 % each, as the total.
-    ok &= check("front Z_w", share("front", "Z_w") * force_per_velocity, -541.0, 0.15 * 541.0);
-    ok &= check("rear Z_w", share("rear", "Z_w") * force_per_velocity, -355.0, 0.15 * 355.0);
+    ok &= check(
+        "front Z_w",
+        share("front", "Z_w") * force_per_velocity,
+        -541.0,
+        0.15 * 541.0,
+    );
+    ok &= check(
+        "rear Z_w",
+        share("rear", "Z_w") * force_per_velocity,
+        -355.0,
+        0.15 * 355.0,
+    );
     // M_w of the rotors: 10 533, −6 882 (the handbook's terms summed per rotor): ±15 % each.
-    ok &= check("front M_w", share("front", "M_w") * moment_per_velocity, 10_533.0, 0.15 * 10_533.0);
-    ok &= check("rear M_w", share("rear", "M_w") * moment_per_velocity, -6_882.0, 0.15 * 6_882.0);
+    ok &= check(
+        "front M_w",
+        share("front", "M_w") * moment_per_velocity,
+        10_533.0,
+        0.15 * 10_533.0,
+    );
+    ok &= check(
+        "rear M_w",
+        share("rear", "M_w") * moment_per_velocity,
+        -6_882.0,
+        0.15 * 6_882.0,
+    );
     // The fuselage's data are the handbook's (the aircraft file), so its shares are the
     // handbook's chain, Z_w,FUS = Z_α,FUS ∂α_FUS/∂α/V₀ = −43.8 × ∂α_FUS/∂α and M_w,FUS =
     // 194 000 ∂α_FUS/∂α/207, with ∂α_FUS/∂α = 1 − Σ∂ε/∂α. The charts give 0.533; momentum
     // theory 1 − 2 × 0.275/1.5 = 0.633 (the lag test's closed form, K_FFUS = K_RFUS = 1), the
     // reference here: −27.7 and 593. ±15 %: the fuselage's L, D and α at this model's trim.
     println!("TR 67-63 §10.2.2.4 (charts, ∂α_FUS/∂α = 0.533): fuselage Z_w −23.3, M_w 498");
-    ok &= check("fuselage Z_w", share("fuselage", "Z_w") * force_per_velocity, -27.7, 0.15 * 27.7);
-    ok &= check("fuselage M_w", share("fuselage", "M_w") * moment_per_velocity, 593.0, 0.15 * 593.0);
+    ok &= check(
+        "fuselage Z_w",
+        share("fuselage", "Z_w") * force_per_velocity,
+        -27.7,
+        0.15 * 27.7,
+    );
+    ok &= check(
+        "fuselage M_w",
+        share("fuselage", "M_w") * moment_per_velocity,
+        593.0,
+        0.15 * 593.0,
+    );
     // X_u by part: −14.0, −7.87, −21.4: ±15 % of the total each (the drag slopes).
-    ok &= check("front X_u", share("front", "X_u") * force_per_velocity, -14.0, 0.15 * 43.3);
-    ok &= check("rear X_u", share("rear", "X_u") * force_per_velocity, -7.87, 0.15 * 43.3);
-    ok &= check("fuselage X_u", share("fuselage", "X_u") * force_per_velocity, -21.4, 0.15 * 43.3);
+    ok &= check(
+        "front X_u",
+        share("front", "X_u") * force_per_velocity,
+        -14.0,
+        0.15 * 43.3,
+    );
+    ok &= check(
+        "rear X_u",
+        share("rear", "X_u") * force_per_velocity,
+        -7.87,
+        0.15 * 43.3,
+    );
+    ok &= check(
+        "fuselage X_u",
+        share("fuselage", "X_u") * force_per_velocity,
+        -21.4,
+        0.15 * 43.3,
+    );
     assert!(ok, "derivatives outside the tolerances above");
 
     // The characteristic roots of the §8.2 determinant.
@@ -140,11 +205,17 @@ fn handbook_tandem_longitudinal_derivatives_and_roots_against_table_vii() {
     let roots = p.roots().unwrap();
     println!("helidyn F(λ) = {p}");
     println!("helidyn roots {roots:?}");
-    println!("TR 67-63 §10.2.3.3: +0.771, −3.683, −0.0640 ± 0.225i (Table VII exactly: +0.7700, −3.6979, −0.0639 ± 0.2246i)");
+    println!(
+        "TR 67-63 §10.2.3.3: +0.771, −3.683, −0.0640 ± 0.225i (Table VII exactly: +0.7700, −3.6979, −0.0639 ± 0.2246i)"
+    );
     // The pitch divergence comes out of the model: exactly one positive real root (the
     // handbook's Descartes count, §10.2.3.2), a fast heave subsidence and a slow stable
     // oscillation, as printed.
-    let real: Vec<f64> = roots.iter().filter(|r| r.im.abs() < 1e-9).map(|r| r.re).collect();
+    let real: Vec<f64> = roots
+        .iter()
+        .filter(|r| r.im.abs() < 1e-9)
+        .map(|r| r.re)
+        .collect();
     let pair: Vec<_> = roots.iter().filter(|r| r.im > 1e-9).collect();
     assert_eq!(real.len(), 2, "{roots:?}");
     assert_eq!(real.iter().filter(|r| **r > 0.0).count(), 1, "{roots:?}");
@@ -154,7 +225,12 @@ fn handbook_tandem_longitudinal_derivatives_and_roots_against_table_vii() {
     let oscillation = pair[0];
     // The oscillation's period 2π/ω against 27.9 s (§10.2.3.4): ±15 %, as the derivatives that
     // set it (M_u, Z_θ̇, X_θ); it stays convergent.
-    ok &= check("oscillation period (s)", std::f64::consts::TAU / oscillation.im, 27.9, 0.15 * 27.9);
+    ok &= check(
+        "oscillation period (s)",
+        std::f64::consts::TAU / oscillation.im,
+        27.9,
+        0.15 * 27.9,
+    );
     assert!(oscillation.re < 0.0, "{roots:?}");
     // The subsidence is faster than 2 /s (the handbook's −3.68: T½ = 0.19 s).
     assert!(subsidence < -2.0, "{roots:?}");
@@ -162,7 +238,10 @@ fn handbook_tandem_longitudinal_derivatives_and_roots_against_table_vii() {
     // handbook's own Table VII it moves to +0.536 with this model's M_w alone and to +0.597 with
     // the lag's sign alone (docs/validation.md, "Tandem"), so no tolerance that is not fitted to
     // this model covers it; the test holds that the divergence is there.
-    println!("divergence {divergence:+.4} /s, time to double {:.2} s (TR 67-63 §10.2.3.4: 0.90 s)", 0.693 / divergence);
+    println!(
+        "divergence {divergence:+.4} /s, time to double {:.2} s (TR 67-63 §10.2.3.4: 0.90 s)",
+        0.693 / divergence
+    );
     assert!(divergence > 0.0, "{roots:?}");
     assert!(ok, "roots outside the tolerances above");
 }

@@ -159,7 +159,8 @@ fn print_history(label: &str, nl: &[[f64; 9]], base: &[[f64; 9]], lin: &[[f64; 9
     }
 }
 
-/// The two checks on a pulse of `small` rad (a) and twice that (b).
+/// The two checks on a pulse (a) and twice that (b), the error relative to the response held
+/// below `size` (10 δ for a pulse of δ rad, see below).
 ///
 /// Second order: doubling the pulse quadruples the error. The next (third-order) terms raise
 /// the ratio by about the response's own relative size and the first-order floors lower it;
@@ -169,15 +170,15 @@ fn print_history(label: &str, nl: &[[f64; 9]], base: &[[f64; 9]], lin: &[[f64; 9
 /// itself in rad (products such as q w and θ², the rotor's quadratic dependence on the
 /// angles of attack and the flapping): error/peak below 10 δ, as in linearize_toy.rs
 /// (measured 3.6 δ SAS off, 2.3 δ SAS on, δ = 0.05° = 8.7e-4 rad).
-fn check(a: &Comparison, b: &Comparison, small: f64) {
+fn check(a: &Comparison, b: &Comparison, size: f64) {
     let ratio = b.error / a.error;
     assert!(
         (3.5..4.6).contains(&ratio),
         "error ratio {ratio}: not second order"
     );
     assert!(
-        a.error / a.peak < 10.0 * small,
-        "error/peak {} at {small} rad",
+        a.error / a.peak < size,
+        "error/peak {} against {size}",
         a.error / a.peak
     );
 }
@@ -209,7 +210,7 @@ fn small_pulse_linear_response_matches_the_nonlinear_run() {
         NAMES[b.worst_state],
         b.error / a.error
     );
-    check(a, b, small);
+    check(a, b, 10.0 * small);
 }
 
 #[test]
@@ -240,7 +241,7 @@ fn small_pulse_with_the_sas_on_matches_the_augmented_linear_model() {
         b.error / b.peak,
         b.error / a.error
     );
-    check(a, b, small);
+    check(a, b, 10.0 * small);
     // The unaugmented model would be far off: the dampers matter at this size.
     let plain = compare(
         &nonlinear(model(), &point, small, true),
@@ -252,4 +253,47 @@ fn small_pulse_with_the_sas_on_matches_the_augmented_linear_model() {
         plain.error / plain.peak
     );
     assert!(plain.error / plain.peak > 10.0 * a.error / a.peak);
+}
+
+/// The handbook tandem (scenarios/aircraft/handbook-tandem.toml) through the same two checks:
+/// two lifting rotors, the rear in the front rotor's wake through the interference's lag state,
+/// which the simulation integrates and the linearization differences. The second-order check
+/// is the sample's (doubling the pulse quadruples the error). The size check differs: the
+/// pitch divergence (+0.52 /s in the coupled system) grows the response to some fifty times
+/// the pulse (peak 0.045 in the weighted units, 2.6° of θ at 3 s), and the dropped terms,
+/// products of the perturbation, are of the order of the response itself relative to it, so
+/// error/peak is held below the peak rather than below 10 δ.
+#[test]
+fn tandem_small_pulse_linear_response_matches_the_nonlinear_run() {
+    let tandem = || load_aircraft("handbook-tandem.toml");
+    let m = tandem();
+    let point = trim(&m, &TrimCondition::level(SPEED_M_S, 0.0), G).unwrap();
+    let lin = linearize(&m, &point, G, &StepSizes::default()).unwrap();
+    assert_eq!(
+        lin.system.state_names.len(),
+        10,
+        "9 rigid-body states and the lag"
+    );
+    let base = nonlinear(tandem(), &point, 0.0, false);
+    let small = 0.05f64.to_radians();
+    let mut results = Vec::new();
+    for amplitude in [small, 2.0 * small] {
+        let nl = nonlinear(tandem(), &point, amplitude, false);
+        let li = linear(&lin.system, amplitude);
+        if amplitude == small {
+            print_history("tandem, 0.05 deg", &nl, &base, &li);
+        }
+        results.push(compare(&nl, &base, &li));
+    }
+    let (a, b) = (&results[0], &results[1]);
+    println!(
+        "tandem: 0.05 deg: error {:.3e}, peak {:.3e}, error/peak {:.3e} (worst {}); 0.10 deg: error/peak {:.3e}; error ratio {:.3}",
+        a.error,
+        a.peak,
+        a.error / a.peak,
+        NAMES[a.worst_state],
+        b.error / b.peak,
+        b.error / a.error
+    );
+    check(a, b, a.peak);
 }

@@ -75,6 +75,7 @@ mod sweep;
 mod sweep_bounds;
 mod sweep_resume;
 mod tandem_bad_input;
+mod tandem_scene;
 mod tandem_vibration;
 mod trim_solver;
 mod turbulence;

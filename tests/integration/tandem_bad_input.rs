@@ -26,7 +26,8 @@ fn error_of_edit(from: &str, to: &str) -> InputError {
 
 #[test]
 fn the_shipped_tandem_loads_with_two_lifting_rotors() {
-    let model = Model::load(&aircraft_path("handbook-tandem.toml")).unwrap_or_else(|e| panic!("{e}"));
+    let model =
+        Model::load(&aircraft_path("handbook-tandem.toml")).unwrap_or_else(|e| panic!("{e}"));
     let names: Vec<&str> = model.rotors.iter().map(|r| r.name()).collect();
     assert_eq!(names, ["front", "rear"]);
     assert_eq!(model.interference.len(), 3);
@@ -40,11 +41,17 @@ fn a_mixing_matrix_of_the_wrong_shape_is_refused() {
         "matrix = [[1, -1, 0, 0],\n",
     );
     assert_eq!(err.key, "components[0].mixing.matrix");
-    assert!(err.message.contains("2 rows") && err.message.contains("3"), "{err}");
+    assert!(
+        err.message.contains("2 rows") && err.message.contains("3"),
+        "{err}"
+    );
     // A row of three gains instead of four.
     let err = error_of_edit("[0,  0, 1, -1]]", "[0,  0, 1]]");
     assert_eq!(err.key, "components[1].mixing.matrix[2]");
-    assert!(err.message.contains("3 gains") && err.message.contains("4"), "{err}");
+    assert!(
+        err.message.contains("3 gains") && err.message.contains("4"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -66,20 +73,32 @@ fn a_control_mapped_to_no_rotor_is_refused() {
 fn two_rotors_with_the_same_name_are_refused() {
     let err = error_of_edit("name = \"rear\"", "name = \"front\"");
     assert_eq!(err.key, "components[1].name");
-    assert!(err.message.contains("duplicate") && err.message.contains("front"), "{err}");
+    assert!(
+        err.message.contains("duplicate") && err.message.contains("front"),
+        "{err}"
+    );
 }
 
 #[test]
 fn interference_naming_a_missing_part_is_refused() {
-    let err = error_of_edit("wake_of = \"front\"\non = \"rear\"", "wake_of = \"middle\"\non = \"rear\"");
+    let err = error_of_edit(
+        "wake_of = \"front\"\non = \"rear\"",
+        "wake_of = \"middle\"\non = \"rear\"",
+    );
     assert_eq!(err.key, "interference[0].wake_of");
-    assert!(err.message.contains("`middle`") && err.message.contains("`front`"), "{err}");
+    assert!(
+        err.message.contains("`middle`") && err.message.contains("`front`"),
+        "{err}"
+    );
     let err = error_of_edit("on = \"rear\"", "on = \"aft\"");
     assert_eq!(err.key, "interference[0].on");
     assert!(err.message.contains("`aft`"), "{err}");
     // A wake acting upstream of its own rotor's solution (the rear on the front) is refused too:
     // the front rotor is solved first.
-    let err = error_of_edit("wake_of = \"front\"\non = \"rear\"", "wake_of = \"rear\"\non = \"front\"");
+    let err = error_of_edit(
+        "wake_of = \"front\"\non = \"rear\"",
+        "wake_of = \"rear\"\non = \"front\"",
+    );
     assert_eq!(err.key, "interference[0].on");
     // A part with its own downwash factor is ambiguous with two lifting rotors.
     let err = error_of_edit("downwash = { factor = 0 }", "downwash = { factor = 1 }");
@@ -100,7 +119,10 @@ fn damage_on_a_rotor_that_does_not_exist_is_refused() {
     println!("{err}");
     assert_eq!(err.file, path);
     assert_eq!(err.key, "damage[0].rotor");
-    assert!(err.message.contains("`middle`") && err.message.contains("front"), "{err}");
+    assert!(
+        err.message.contains("`middle`") && err.message.contains("front"),
+        "{err}"
+    );
     // Without a rotor named, the tandem's damage is ambiguous.
     std::fs::write(
         &path,
@@ -109,7 +131,8 @@ fn damage_on_a_rotor_that_does_not_exist_is_refused() {
             .replace("rotor = \"middle\"\n", ""),
     )
     .unwrap();
-    let err = Scenario::load(&path).expect_err("damage without a rotor must be refused on a tandem");
+    let err =
+        Scenario::load(&path).expect_err("damage without a rotor must be refused on a tandem");
     assert_eq!(err.key, "damage[0].rotor");
     assert!(err.message.contains("several main rotors"), "{err}");
 }

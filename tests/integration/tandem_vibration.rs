@@ -37,7 +37,11 @@ fn hub_harmonics(model: &Model, input: &ComponentInput) -> Vec<[f64; 8]> {
                     let (mut a, mut b) = (0.0, 0.0);
                     for (k, l) in loads.iter().enumerate() {
                         let psi = n * TAU * k as f64 / SAMPLES as f64;
-                        let v = if c < 3 { l.force_n[c] } else { l.moment_nm[c - 3] };
+                        let v = if c < 3 {
+                            l.force_n[c]
+                        } else {
+                            l.moment_nm[c - 3]
+                        };
                         a += v * psi.cos();
                         b += v * psi.sin();
                     }
@@ -96,7 +100,11 @@ fn each_hub_passes_only_3_and_6_per_rev_and_a_damaged_front_blade_adds_1_per_rev
     println!("rear:          {:?}", hit[1]);
     // 10 % of one blade's span is about a quarter of its lift (the outer span carries most of
     // it): the unbalanced 1/rev is of order a tenth of the mean thrust; 1 % is a safe floor.
-    assert!(hit[0][0] > 0.01, "the damaged front rotor has no 1/rev: {:e}", hit[0][0]);
+    assert!(
+        hit[0][0] > 0.01,
+        "the damaged front rotor has no 1/rev: {:e}",
+        hit[0][0]
+    );
     // The rear rotor is in the front rotor's wake only through its revolution mean (momentum
     // inflow): it stays a balanced rotor.
     for (i, a) in hit[1].iter().enumerate() {

@@ -56,7 +56,13 @@ fn handbook_tandem_trim_at_207_ft_s_against_table_vi() {
     // ε_FUS = Σ(tan α_c − λ/μ) = Σ λ_i/μ, the two rotors' induced inflow over μ, within 20 %
     // of the charts' (momentum inflow against Tanner's charts at C_L/σ ≈ 0.047).
     ok &= check("aircraft alpha (deg)", alpha, 1.71, 1.0, "deg");
-    ok &= check("fuselage downwash eps_FUS (deg)", alpha - alpha_fus, 2.56, 0.5, "deg");
+    ok &= check(
+        "fuselage downwash eps_FUS (deg)",
+        alpha - alpha_fus,
+        2.56,
+        0.5,
+        "deg",
+    );
     // θ.75 (Table VI: 7.0° front, 6.5° rear). ±1°, the aim; expected high by up to 0.6° from tip
     // loss, which the charts leave out (validation_handbook_trim.rs, (1/3 + μ²/2)/(B³/3 + Bμ²/2)).
     ok &= check("front theta75 (deg)", front.theta75_deg, 7.0, 1.0, "deg");
@@ -78,17 +84,47 @@ fn handbook_tandem_trim_at_207_ft_s_against_table_vi() {
     ok &= check("rear b1, NFA (deg)", rear.b1_nfa_deg, 1.18, 0.5, "deg");
     // λ relative to the NFA (Table VI: −0.061, −0.056). ±0.006 (10 %): dominated by μ tan α_c,
     // it carries the α difference (0.1° of α is 0.0005 in λ) and the induced part's.
-    ok &= check("front lambda, NFA", lambda_nfa("front", 3.0), -0.061, 0.006, "");
-    ok &= check("rear lambda, NFA", lambda_nfa("rear", 5.0), -0.056, 0.006, "");
+    ok &= check(
+        "front lambda, NFA",
+        lambda_nfa("front", 3.0),
+        -0.061,
+        0.006,
+        "",
+    );
+    ok &= check(
+        "rear lambda, NFA",
+        lambda_nfa("rear", 5.0),
+        -0.056,
+        0.006,
+        "",
+    );
     // ε_R (Table VI: 1.90°), the front wake at the rear rotor, K_FR λ_iF/μ. ±0.4° (20 %): the
     // front rotor's induced inflow, as for ε_FUS.
-    ok &= check("rear downwash eps_R (deg)", rear.downwash_deg, 1.90, 0.4, "deg");
+    ok &= check(
+        "rear downwash eps_R (deg)",
+        rear.downwash_deg,
+        1.90,
+        0.4,
+        "deg",
+    );
     // L_F, L_R (Table VI: 14 600 lb, 14 500 lb). ±10 %, the force aim: their sum is W − L_FUS to
     // within the drag's share, and the split is set by the pitching-moment balance, where the
     // hub moments (M_s, e) and the fuselage moment enter.
     let lb = |n: f64| n / LBF_N;
-    ok &= check("front lift L_F (lb)", lb(front.lift_n), 14_600.0, 1_460.0, "lb");
-    ok &= check("rear lift L_R (lb)", lb(rear.lift_n), 14_500.0, 1_450.0, "lb");
+    ok &= check(
+        "front lift L_F (lb)",
+        lb(front.lift_n),
+        14_600.0,
+        1_460.0,
+        "lb",
+    );
+    ok &= check(
+        "rear lift L_R (lb)",
+        lb(rear.lift_n),
+        14_500.0,
+        1_450.0,
+        "lb",
+    );
     assert!(ok, "the tandem's trim is outside the tolerances above");
 }
 
@@ -122,5 +158,8 @@ fn handbook_tandem_lateral_trim_against_steps_p_and_q() {
     // moments read off Table VI.
     ok &= check("front A1 (deg)", front.lat_cyclic_deg, -2.13, 1.5, "deg");
     ok &= check("rear A1 (deg)", rear.lat_cyclic_deg, 1.39, 1.5, "deg");
-    assert!(ok, "the tandem's lateral trim is outside the tolerances above");
+    assert!(
+        ok,
+        "the tandem's lateral trim is outside the tolerances above"
+    );
 }
