@@ -132,72 +132,38 @@ fn handbook_tandem_longitudinal_derivatives_and_roots_against_table_vii() {
         let (letter, variable) = name.split_at(2);
         d.si(name).unwrap() + d.si(&format!("{letter}{LAG_STATE}")).unwrap() * lag_gain(variable)
     };
-    let force_per_velocity = FT_M / LBF_N;
-    let moment_per_velocity = 1.0 / LBF_N;
-    // Z_w by part: −541, −355, −23.3 (§10.2.2.4). The rear's −546 × 0.65 carries
-    // ∂α_R/∂α = 1 − ∂ε_R/∂α: ±15 % each, as the total.
-    ok &= check(
-        "front Z_w",
-        share("front", "Z_w") * force_per_velocity,
-        -541.0,
-        0.15 * 541.0,
-    );
-    ok &= check(
-        "rear Z_w",
-        share("rear", "Z_w") * force_per_velocity,
-        -355.0,
-        0.15 * 355.0,
-    );
-    // M_w of the rotors: 10 533, −6 882 (the handbook's terms summed per rotor): ±15 % each.
-    ok &= check(
-        "front M_w",
-        share("front", "M_w") * moment_per_velocity,
-        10_533.0,
-        0.15 * 10_533.0,
-    );
-    ok &= check(
-        "rear M_w",
-        share("rear", "M_w") * moment_per_velocity,
-        -6_882.0,
-        0.15 * 6_882.0,
-    );
-    // The fuselage's data are the handbook's (the aircraft file), so its shares are the
-    // handbook's chain, Z_w,FUS = Z_α,FUS ∂α_FUS/∂α/V₀ = −43.8 × ∂α_FUS/∂α and M_w,FUS =
-    // 194 000 ∂α_FUS/∂α/207, with ∂α_FUS/∂α = 1 − Σ∂ε/∂α. The charts give 0.533; momentum
-    // theory 1 − 2 × 0.275/1.5 = 0.633 (the lag test's closed form, K_FFUS = K_RFUS = 1), the
-    // reference here: −27.7 and 593. ±15 %: the fuselage's L, D and α at this model's trim.
+    // (part, derivative, reference in lb and ft, tolerance), each with its reason:
+    // * Z_w by part −541, −355 (§10.2.2.4; the rear's −546 × 0.65 carries ∂α_R/∂α = 1 − ∂ε_R/∂α)
+    //   and M_w of the rotors 10 533, −6 882 (the handbook's terms summed per rotor): ±15 %, as
+    //   the totals.
+    // * The fuselage's data are the handbook's (the aircraft file), so its shares are the
+    //   handbook's chain, Z_w,FUS = Z_α,FUS ∂α_FUS/∂α/V₀ = −43.8 × ∂α_FUS/∂α and M_w,FUS =
+    //   194 000 ∂α_FUS/∂α/207, with ∂α_FUS/∂α = 1 − Σ∂ε/∂α. The charts give 0.533; momentum
+    //   theory 1 − 2 × 0.275/1.5 = 0.633 (the lag test's closed form, K_FFUS = K_RFUS = 1), the
+    //   reference here: −27.7 and 593. ±15 %: the fuselage's L, D and α at this model's trim.
+    // * X_u by part −14.0, −7.87, −21.4: ±15 % of the total each (the drag slopes).
     println!("TR 67-63 §10.2.2.4 (charts, ∂α_FUS/∂α = 0.533): fuselage Z_w −23.3, M_w 498");
-    ok &= check(
-        "fuselage Z_w",
-        share("fuselage", "Z_w") * force_per_velocity,
-        -27.7,
-        0.15 * 27.7,
-    );
-    ok &= check(
-        "fuselage M_w",
-        share("fuselage", "M_w") * moment_per_velocity,
-        593.0,
-        0.15 * 593.0,
-    );
-    // X_u by part: −14.0, −7.87, −21.4: ±15 % of the total each (the drag slopes).
-    ok &= check(
-        "front X_u",
-        share("front", "X_u") * force_per_velocity,
-        -14.0,
-        0.15 * 43.3,
-    );
-    ok &= check(
-        "rear X_u",
-        share("rear", "X_u") * force_per_velocity,
-        -7.87,
-        0.15 * 43.3,
-    );
-    ok &= check(
-        "fuselage X_u",
-        share("fuselage", "X_u") * force_per_velocity,
-        -21.4,
-        0.15 * 43.3,
-    );
+    let by_part: [(&str, &str, f64, f64); 9] = [
+        ("front", "Z_w", -541.0, 0.15 * 541.0),
+        ("rear", "Z_w", -355.0, 0.15 * 355.0),
+        ("front", "M_w", 10_533.0, 0.15 * 10_533.0),
+        ("rear", "M_w", -6_882.0, 0.15 * 6_882.0),
+        ("fuselage", "Z_w", -27.7, 0.15 * 27.7),
+        ("fuselage", "M_w", 593.0, 0.15 * 593.0),
+        ("front", "X_u", -14.0, 0.15 * 43.3),
+        ("rear", "X_u", -7.87, 0.15 * 43.3),
+        ("fuselage", "X_u", -21.4, 0.15 * 43.3),
+    ];
+    for (part, name, reference, tolerance) in by_part {
+        // Forces per velocity lbf·s/ft, moments per velocity lbf·s (ft·lbf per ft/s).
+        let to_ft_lb_s = if name.starts_with('M') {
+            1.0 / LBF_N
+        } else {
+            FT_M / LBF_N
+        };
+        let ours = share(part, name) * to_ft_lb_s;
+        ok &= check(&format!("{part} {name}"), ours, reference, tolerance);
+    }
     assert!(ok, "derivatives outside the tolerances above");
 
     // The characteristic roots of the §8.2 determinant.

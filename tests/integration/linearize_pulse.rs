@@ -183,25 +183,31 @@ fn check(a: &Comparison, b: &Comparison, size: f64) {
     );
 }
 
-#[test]
-fn small_pulse_linear_response_matches_the_nonlinear_run() {
-    let m = model();
-    let point = trim(&m, &TrimCondition::level(SPEED_M_S, 0.0), G).unwrap();
-    let lin = linearize(&m, &point, G, &StepSizes::default()).unwrap();
-    let base = nonlinear(model(), &point, 0.0, false);
-    let small = 0.05f64.to_radians();
+/// The pulse of δ = 0.05° (a) and of 2δ (b) flown by `aircraft` (a fresh model per run) from
+/// `point`, the SAS as `sas` says, each against `system` with the unpulsed run subtracted;
+/// printed under `label`.
+fn pulse_pair(
+    aircraft: &dyn Fn() -> Model,
+    point: &TrimPoint,
+    system: &LinearSystem,
+    sas: bool,
+    label: &str,
+) -> (Comparison, Comparison) {
+    let base = nonlinear(aircraft(), point, 0.0, sas);
+    let small = SMALL_DEG.to_radians();
     let mut results = Vec::new();
     for amplitude in [small, 2.0 * small] {
-        let nl = nonlinear(model(), &point, amplitude, false);
-        let li = linear(&lin.system, amplitude);
+        let nl = nonlinear(aircraft(), point, amplitude, sas);
+        let li = linear(system, amplitude);
         if amplitude == small {
-            print_history("SAS off, 0.05 deg", &nl, &base, &li);
+            print_history(&format!("{label}, 0.05 deg"), &nl, &base, &li);
         }
         results.push(compare(&nl, &base, &li));
     }
-    let (a, b) = (&results[0], &results[1]);
+    let b = results.pop().unwrap();
+    let a = results.pop().unwrap();
     println!(
-        "SAS off: 0.05 deg: error {:.3e}, peak {:.3e}, error/peak {:.3e} (worst {}); 0.10 deg: error/peak {:.3e} (worst {}); error ratio {:.3}",
+        "{label}: 0.05 deg: error {:.3e}, peak {:.3e}, error/peak {:.3e} (worst {}); 0.10 deg: error/peak {:.3e} (worst {}); error ratio {:.3}",
         a.error,
         a.peak,
         a.error / a.peak,
@@ -210,7 +216,19 @@ fn small_pulse_linear_response_matches_the_nonlinear_run() {
         NAMES[b.worst_state],
         b.error / a.error
     );
-    check(a, b, 10.0 * small);
+    (a, b)
+}
+
+/// δ, the smaller pulse, deg.
+const SMALL_DEG: f64 = 0.05;
+
+#[test]
+fn small_pulse_linear_response_matches_the_nonlinear_run() {
+    let m = model();
+    let point = trim(&m, &TrimCondition::level(SPEED_M_S, 0.0), G).unwrap();
+    let lin = linearize(&m, &point, G, &StepSizes::default()).unwrap();
+    let (a, b) = pulse_pair(&model, &point, &lin.system, false, "SAS off");
+    check(&a, &b, 10.0 * SMALL_DEG.to_radians());
 }
 
 #[test]
@@ -220,32 +238,13 @@ fn small_pulse_with_the_sas_on_matches_the_augmented_linear_model() {
     let lin = linearize(&m, &point, G, &StepSizes::default()).unwrap();
     let augmented = lin.with_sas(&m.sas).unwrap();
     assert_eq!(augmented.state_names.len(), 11);
-    let base = nonlinear(model(), &point, 0.0, true);
-    let small = 0.05f64.to_radians();
-    let mut results = Vec::new();
-    for amplitude in [small, 2.0 * small] {
-        let nl = nonlinear(model(), &point, amplitude, true);
-        let li = linear(&augmented, amplitude);
-        if amplitude == small {
-            print_history("SAS on, 0.05 deg", &nl, &base, &li);
-        }
-        results.push(compare(&nl, &base, &li));
-    }
-    let (a, b) = (&results[0], &results[1]);
-    println!(
-        "SAS on: 0.05 deg: error {:.3e}, peak {:.3e}, error/peak {:.3e} (worst {}); 0.10 deg: error/peak {:.3e}; error ratio {:.3}",
-        a.error,
-        a.peak,
-        a.error / a.peak,
-        NAMES[a.worst_state],
-        b.error / b.peak,
-        b.error / a.error
-    );
-    check(a, b, 10.0 * small);
+    let (a, b) = pulse_pair(&model, &point, &augmented, true, "SAS on");
+    let small = SMALL_DEG.to_radians();
+    check(&a, &b, 10.0 * small);
     // The unaugmented model would be far off: the dampers matter at this size.
     let plain = compare(
         &nonlinear(model(), &point, small, true),
-        &base,
+        &nonlinear(model(), &point, 0.0, true),
         &linear(&lin.system, small),
     );
     println!(
@@ -274,26 +273,6 @@ fn tandem_small_pulse_linear_response_matches_the_nonlinear_run() {
         10,
         "9 rigid-body states and the lag"
     );
-    let base = nonlinear(tandem(), &point, 0.0, false);
-    let small = 0.05f64.to_radians();
-    let mut results = Vec::new();
-    for amplitude in [small, 2.0 * small] {
-        let nl = nonlinear(tandem(), &point, amplitude, false);
-        let li = linear(&lin.system, amplitude);
-        if amplitude == small {
-            print_history("tandem, 0.05 deg", &nl, &base, &li);
-        }
-        results.push(compare(&nl, &base, &li));
-    }
-    let (a, b) = (&results[0], &results[1]);
-    println!(
-        "tandem: 0.05 deg: error {:.3e}, peak {:.3e}, error/peak {:.3e} (worst {}); 0.10 deg: error/peak {:.3e}; error ratio {:.3}",
-        a.error,
-        a.peak,
-        a.error / a.peak,
-        NAMES[a.worst_state],
-        b.error / b.peak,
-        b.error / a.error
-    );
-    check(a, b, a.peak);
+    let (a, b) = pulse_pair(&tandem, &point, &lin.system, false, "tandem");
+    check(&a, &b, a.peak);
 }

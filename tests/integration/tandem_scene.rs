@@ -9,6 +9,20 @@ use helidyn::scenario::Scenario;
 use helidyn::units::FT_M;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
+/// The first message on `topic` of the log at `log`.
+fn first_message<M: prost::Message + prost::Name + Default>(
+    log: &std::path::Path,
+    topic: &str,
+) -> M {
+    read_topic(log, topic)
+        .unwrap()
+        .next()
+        .unwrap_or_else(|| panic!("no message on {topic}"))
+        .unwrap()
+        .decode()
+        .unwrap()
+}
+
 #[test]
 fn the_scene_draws_both_rotors_at_their_hubs() {
     let dir = tempfile::tempdir().unwrap();
@@ -18,13 +32,7 @@ fn the_scene_draws_both_rotors_at_their_hubs() {
     let log = dir.path().join("tandem.mcap");
     helidyn::record::record_run(&scenario, &start_of(&scenario), &log, &mut |_| {})
         .unwrap_or_else(|(_, e)| panic!("{e}"));
-    let update: SceneUpdate = read_topic(&log, "/scene")
-        .unwrap()
-        .next()
-        .unwrap()
-        .unwrap()
-        .decode()
-        .unwrap();
+    let update: SceneUpdate = first_message(&log, "/scene");
     let frame_of = |id: &str| {
         update
             .entities
@@ -40,13 +48,7 @@ fn the_scene_draws_both_rotors_at_their_hubs() {
     ];
     for (rotor, hub_m, tilt_deg) in expected {
         let frame = frame_of(rotor);
-        let tf: FrameTransform = read_topic(&log, &format!("/tf/{frame}"))
-            .unwrap()
-            .next()
-            .unwrap()
-            .unwrap()
-            .decode()
-            .unwrap();
+        let tf: FrameTransform = first_message(&log, &format!("/tf/{frame}"));
         let t = tf.translation.unwrap();
         let at = Vector3::new(t.x, t.y, t.z);
         assert!(
