@@ -177,3 +177,32 @@ fn linearize_reports_the_trim_error() {
         "{stderr}"
     );
 }
+
+/// A tandem's trim lists both rotors by name, in the text and under `rotors` in the JSON, each
+/// with its own controls after the mixing: the handbook tandem's preset B₁ of 3° and 5° (TR
+/// 67-63 §10.2.1 Table I, scenarios/aircraft/handbook-tandem.toml) and the front wake's
+/// downwash on the rear rotor only.
+#[test]
+fn a_tandem_trim_reports_each_rotor_by_name() {
+    let args = [
+        "trim",
+        "scenarios/aircraft/handbook-tandem.toml",
+        "--speed",
+        "207ft/s",
+    ];
+    let (code, text, stderr) = helidyn(&args);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        text.contains("rotor front:") && text.contains("rotor rear:"),
+        "{text}"
+    );
+    let (code, stdout, stderr) = helidyn(&[&args[..], &["--json"]].concat());
+    assert_eq!(code, 0, "{stderr}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let rotors = v["rotors"].as_object().expect("a `rotors` object");
+    assert_eq!(rotors.keys().collect::<Vec<_>>(), ["front", "rear"]);
+    let preset = |rotor: &str| rotors[rotor]["lon_cyclic_deg"].as_f64().unwrap();
+    assert!((preset("front") - 3.0).abs() < 1e-12 && (preset("rear") - 5.0).abs() < 1e-12);
+    assert_eq!(rotors["front"]["downwash_deg"].as_f64(), Some(0.0));
+    assert!(rotors["rear"]["downwash_deg"].as_f64().unwrap() > 1.0);
+}

@@ -117,6 +117,17 @@ fn damage_on_a_rotor_that_does_not_exist_is_refused() {
     std::fs::write(&path, text).unwrap();
     let err = Scenario::load(&path).expect_err("damage on a missing rotor must be refused");
     println!("{err}");
+    // The same damage on the rear rotor is accepted.
+    let text = std::fs::read_to_string(&path).unwrap();
+    let rear = dir.path().join("rear.toml");
+    std::fs::write(
+        &rear,
+        text.replace("rotor = \"middle\"", "rotor = \"rear\""),
+    )
+    .unwrap();
+    let scenario = Scenario::load(&rear).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scenario.damage_at_start.len(), 1);
+    assert_eq!(scenario.damage_at_start[0].rotor, "rear");
     assert_eq!(err.file, path);
     assert_eq!(err.key, "damage[0].rotor");
     assert!(
