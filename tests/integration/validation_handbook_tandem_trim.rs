@@ -131,12 +131,14 @@ fn handbook_tandem_trim_at_207_ft_s_against_table_vi() {
 /// The lateral trim, roll attitude and lateral cyclics (TR 67-63 §10.2.1 steps (p), (q)).
 /// KNOWN FAILURE, so not run by default: the model's φ is −0.46° against 0.336° and its A₁F
 /// −0.57° against −2.13°, outside the tolerances below, which were set before the comparison
-/// and are kept. The handbook's side-force formula (step (o)) and its roll and yaw balances
-/// (step (p)) are illegible in the scanned copy, so the difference cannot yet be traced; the
-/// rotors' side forces differ (the front rotor's 25 lb in the shaft plane, 172 lb in its NFA
-/// plane, against the handbook's (C_Y/σ)_F = 0.00106, 328 lb), and the fuselage's rolling and
-/// yawing moments are read off Table VI, whose yawing-moment label may be a duplicate
-/// (docs/validation.md, "Tandem").
+/// and are kept. Traced to the rotors' own side forces (in each rotor's no-feathering plane):
+/// 171 lb front and 161 lb rear here against the handbook's (C_Y/σ) = 0.00106 and 0.000977 of
+/// 309 000 lb, 328 lb and 302 lb (step (o), whose formula is illegible). With its own side
+/// forces the handbook's yaw balance closes (−5 246 ft-lb from the rotors' side forces,
+/// 3 646 from the torque difference, 1 580 from N_FUS: −20 ft-lb), so the tilts A₁ follow the
+/// side forces; the single-rotor sample shows the same shortfall (75 lb against 129 lb,
+/// validation_handbook_trim.rs), where the handbook's closed form has a term classical theory
+/// lacks (docs/validation.md, "Tandem").
 #[test]
 #[ignore = "known failure, see the doc comment and docs/validation.md: the tandem's lateral trim"]
 fn handbook_tandem_lateral_trim_against_steps_p_and_q() {
