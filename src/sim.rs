@@ -658,7 +658,7 @@ impl RotorSchedule {
                 tracks
                     .iter()
                     .zip(&model.rotors)
-                    .map(|(t, r)| t.predict(input.time_s, &r.controls(input.controls))),
+                    .map(|(t, r)| t.predict(input.time_s, &r.controls(input))),
             );
         };
         if !due {
@@ -684,12 +684,7 @@ impl RotorSchedule {
                     .zip(solutions.iter())
                     .zip(sensitivities)
                     .map(|((r, s), sensitivity)| {
-                        SolutionTrack::new(
-                            input.time_s,
-                            r.controls(input.controls),
-                            *s,
-                            sensitivity,
-                        )
+                        SolutionTrack::new(input.time_s, r.controls(input), *s, sensitivity)
                     }),
             );
         } else {
@@ -699,7 +694,7 @@ impl RotorSchedule {
                 .zip(&model.rotors)
                 .zip(solutions.iter())
             {
-                track.push(input.time_s, r.controls(input.controls), *s);
+                track.push(input.time_s, r.controls(input), *s);
             }
         }
     }
