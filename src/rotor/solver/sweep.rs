@@ -65,7 +65,10 @@ struct Projections {
 
 /// Basis function `index` (1, cos ψ, sin ψ, cos 2ψ, …) as (is a sine, harmonic).
 fn basis(index: usize) -> (bool, isize) {
-    (index > 0 && index % 2 == 0, index.div_ceil(2) as isize)
+    (
+        index > 0 && index.is_multiple_of(2),
+        index.div_ceil(2) as isize,
+    )
 }
 
 impl Projections {
@@ -79,11 +82,11 @@ impl Projections {
     /// Adds point i's `values` of the first `count` derivatives, with cos mψ_i and sin mψ_i in
     /// `cos_m` and `sin_m`.
     fn add(&mut self, values: &[f64; ALL_DERIVATIVES], count: usize, cos_m: &[f64], sin_m: &[f64]) {
-        for f in 0..count {
-            let v = values[f];
-            for ((c, s), (cm, sm)) in self.cos[f]
+        let rows = self.cos.iter_mut().zip(self.sin.iter_mut());
+        for ((cos, sin), &v) in rows.zip(values).take(count) {
+            for ((c, s), (cm, sm)) in cos
                 .iter_mut()
-                .zip(self.sin[f].iter_mut())
+                .zip(sin.iter_mut())
                 .zip(cos_m.iter().zip(sin_m))
             {
                 *c += v * cm;
