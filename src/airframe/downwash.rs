@@ -15,7 +15,7 @@
 //! down), to their local relative wind, and take α, β and q from the sum. In forward flight
 //! this changes the local angle by atan(K v_i/u) ≈ K v_i/V, the handbook's ε to first order
 //! (at the handbook's first-approximation trim, 0.012072 rad against its 0.012085, 0.1 %;
-//! `tests/airframe_surfaces.rs`), and
+//! `tests/integration/airframe_surfaces.rs`), and
 //! changes q only to second order, as the handbook assumes. As μ → 0 it stays defined: in hover
 //! the component sits in a vertical stream of speed K v_i (a fully developed wake has about
 //! twice the disc value, so K ≈ 2 for a surface inside it and 0 outside; the handbook's K = 1

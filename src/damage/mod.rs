@@ -65,7 +65,7 @@ pub struct BladeOverrides {
 /// blade is taken as uniform, so the radius and mass scale with the remaining length k = 1 − f,
 /// the first flap moment with k² and the second with k³ (S = M R/2, I = M R²/3 for a uniform
 /// blade from the rotation axis). Table 1 is exactly this rule applied to a uniform blade of
-/// RTVIB's weight 211 lb and radius 26.83 ft (`tests/damage_tip_loss.rs`, all 25 rows). With a
+/// RTVIB's weight 211 lb and radius 26.83 ft (`tests/integration/damage_tip_loss.rs`, all 25 rows). With a
 /// hinge offset e the moments of a uniform blade about the hinge would scale with
 /// ((kR − e)/(R − e))² and ³ instead (for the UH-60A at 48 % loss, S_β 13 % and I_β 17 % lower
 /// than RTVIB's); the rule follows RTVIB, and a case that knows better sets the moments.

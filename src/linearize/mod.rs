@@ -294,7 +294,7 @@ fn variables(model: &Model, steps: &StepSizes) -> Vec<(String, f64, Option<Per>)
 /// Linearizes about `point` with `steps` and with every step halved, and returns the
 /// largest relative change of a derivative between the two (name, fraction; see
 /// [`Linearization::largest_relative_change`]): the convergence evidence of
-/// `tests/linearize_toy.rs` and `tests/linearize_rotor.rs`, for a user's own aircraft.
+/// `tests/integration/linearize_toy.rs` and `tests/integration/linearize_rotor.rs`, for a user's own aircraft.
 pub fn step_convergence(
     model: &Model,
     point: &TrimPoint,

@@ -16,7 +16,7 @@
 //! | θ₀, B₁, A₁, θ₀TR | 1e-4 rad | ~ 0.1 rad (stall, the angle of attack range) | (h/ℓ)² ≈ 1e-6 |
 //! | component states | 1e-5 | λ ≈ 0.01–0.1 (inflow ratio) | (h/ℓ)² ≤ 1e-6 |
 //!
-//! `tests/linearize_toy.rs` and `tests/linearize_rotor.rs` show that halving every step changes
+//! `tests/integration/linearize_toy.rs` and `tests/integration/linearize_rotor.rs` show that halving every step changes
 //! no derivative by more than 0.1 % (the measured changes are recorded there).
 
 use serde::Serialize;

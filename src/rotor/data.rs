@@ -100,7 +100,7 @@ pub struct Quadrature {
 
 impl Default for Quadrature {
     /// 10 × 2 radial, 24 azimuthal: thrust, flapping and torque within 0.1 % of the converged
-    /// values for the UH-60A at 160 kt (`tests/rotor_quadrature.rs`).
+    /// values for the UH-60A at 160 kt (`tests/integration/rotor_quadrature.rs`).
     fn default() -> Self {
         Self {
             lifting_points: 10,

@@ -3,7 +3,7 @@
 //! Radially the blade is integrated with Gauss-Legendre rules (exact for polynomial integrands of
 //! degree 2n − 1; the classical linear blade-element integrands are polynomials of degree ≤ 4 in
 //! r, so a handful of points is exact there and the nonlinear section model converges fast,
-//! see `tests/rotor_quadrature.rs`). Azimuthally the revolution is sampled at N equally spaced
+//! see `tests/integration/rotor_quadrature.rs`). Azimuthally the revolution is sampled at N equally spaced
 //! points, the trapezoidal rule on a periodic integrand, which is exact for trigonometric
 //! polynomials of degree < N and hence for the harmonic-balance projections.
 

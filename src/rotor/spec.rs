@@ -296,11 +296,11 @@ pub enum RotorKind {
 impl RotorKind {
     /// Default quadrature. Main rotor: 10 × 2 radial, 24 azimuthal, within 0.1 % of the
     /// converged thrust, flapping and torque for the UH-60A at 160 kt
-    /// (`tests/rotor_quadrature.rs`). Tail rotor: 6 × 1 radial, 12 azimuthal (the fewest
+    /// (`tests/integration/rotor_quadrature.rs`). Tail rotor: 6 × 1 radial, 12 azimuthal (the fewest
     /// azimuth points two flap harmonics allow): against a converged 16 × 4 × 48 solution with
     /// three harmonics on the three shipped tail rotors at their trims from hover to 160 kt,
     /// thrust within 0.02 % and torque within 0.15 % of its hover value
-    /// (`tests/aircraft_tail_rotor_quadrature.rs`), at about a third of the cost of the main
+    /// (`tests/integration/aircraft_tail_rotor_quadrature.rs`), at about a third of the cost of the main
     /// rotor's 10 × 2 × 24 (`benches/model.rs`). One flap harmonic instead of two saves little
     /// more and moves the UH-60A tail rotor's torque by 1 % at 160 kt.
     pub fn default_quadrature(self) -> Quadrature {

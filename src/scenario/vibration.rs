@@ -26,7 +26,7 @@ pub const DEFAULT_HARMONICS: usize = 6;
 /// Azimuth points of the main rotor's harmonic balance with forcing: 8 per harmonic kept
 /// (K = 6: 56). With 56 … 240 points the UH-60A's 4/rev vertical shear and hub moment at
 /// 160 kt scatter within 1 % (reverse flow puts kinks in the integrands), and 56 are within
-/// that of 240 (`tests/damage_forcing.rs`).
+/// that of 240 (`tests/integration/damage_forcing.rs`).
 pub const AZIMUTH_POINTS_PER_HARMONIC: usize = 8;
 
 /// The `[vibration]` table as written.

@@ -59,7 +59,7 @@ pub fn hub_load_harmonics(
 /// The vibration table at `station_body_m` from the harmonic solution at the flight state of
 /// `input`: each harmonic of [`hub_load_harmonics`] through [`station_response`] with the
 /// model's mass and inertia. No airframe motion feeds back into the loads; the time-domain run
-/// has it (`tests/damage_vibration.rs` compares the two).
+/// has it (`tests/integration/damage_vibration.rs` compares the two).
 pub fn harmonic_vibration(
     model: &Model,
     input: &ComponentInput,

@@ -9,7 +9,7 @@
 //! the acceleration an accelerometer there reads ([`station`]), analysed per n/rev into
 //! cosine and sine components in g along body x, y, z and their resultant ([`VibrationTable`]).
 //!
-//! Two routes to the same table, which agree (`tests/damage_vibration.rs`):
+//! Two routes to the same table, which agree (`tests/integration/damage_vibration.rs`):
 //! * from a time history: the run applies the instantaneous hub load at the current azimuth
 //!   every step and logs the station's specific force (`/vibration`); [`fit`] takes whole
 //!   revolutions after the transients ([`VibrationRecorder`] in memory, [`from_log`] from an
