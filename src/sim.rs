@@ -199,8 +199,13 @@ impl<'m> Simulation<'m> {
         let component_states = if start.component_states.len() == model.state_count() {
             start.component_states.clone()
         } else {
+            // A trim's states (the quasi-static model's) with the blade states of a rotor
+            // with dynamic flapping on the periodic orbit there; or all states afresh.
             let air = isa(initial_altitude_m, temperature).map_err(|e| invalid(e.to_string()))?;
-            model.initial_states(&start.input(&air))
+            let input = start.input(&air);
+            model
+                .states_on_orbit(&input, &start.component_states)
+                .unwrap_or_else(|| model.initial_states(&input))
         };
         let mut sas = model.sas.clone();
         for name in sas
@@ -502,6 +507,11 @@ impl<'m> Simulation<'m> {
         let periodic = self.forcing.is_some();
         let component_states = &self.component_states;
         let mut air_error = None;
+        // Blade states (dynamic flapping) are those of t0, and so are their azimuths.
+        let blade_states = model
+            .rotors
+            .iter()
+            .any(|r| r.flapping() != crate::rotor::Flapping::QuasiStatic);
         let mut loads = |s: &RigidBodyState, offset_s: f64| -> Wrench {
             if offset_s == 0.0 {
                 return wrench;
@@ -514,7 +524,7 @@ impl<'m> Simulation<'m> {
                 }
             };
             let input = ComponentInput {
-                time_s: t0 + offset_s,
+                time_s: if blade_states { t0 } else { t0 + offset_s },
                 state: s,
                 controls: &controls,
                 air: &air,
@@ -545,14 +555,28 @@ impl<'m> Simulation<'m> {
         Ok(())
     }
     /// Classical RK4 on the component states over one step, rigid body and controls frozen at
-    /// the step's start.
+    /// the step's start, in as many sub-steps as the rotors' azimuth steps ask
+    /// ([`Model::state_substeps`]; one without dynamic flapping), each stage at its own time
+    /// (the blades' azimuths move on with it). A blade flapped beyond ±90° or not finite
+    /// stops the run as diverged, naming the blade ([`Model::blade_divergence`]).
     fn advance_component_states(&mut self) -> Result<(), RunError> {
+        let substeps = self.model().state_substeps(self.dt_s);
+        let h = self.dt_s / substeps as f64;
+        for k in 0..substeps {
+            let t = self.time_s + k as f64 * h;
+            self.component_states = self.rk4_component_states(t, h)?;
+        }
+        Ok(())
+    }
+
+    /// One RK4 step of length `h` of the component states from time `t_s`.
+    fn rk4_component_states(&self, t_s: f64, h: f64) -> Result<Vec<f64>, RunError> {
         let air = self.air_at(&self.state, self.time_s)?;
         let n = self.component_states.len();
         let x0 = self.component_states.clone();
-        let derivative_at = |x: &[f64], out: &mut [f64]| {
+        let derivative_at = |x: &[f64], offset_s: f64, out: &mut [f64]| {
             let input = ComponentInput {
-                time_s: self.time_s,
+                time_s: t_s + offset_s,
                 state: &self.state,
                 controls: &self.controls,
                 air: &air,
@@ -562,26 +586,30 @@ impl<'m> Simulation<'m> {
             };
             self.model().state_derivative(&input, out);
         };
-        let h = self.dt_s;
         let (mut k1, mut k2, mut k3, mut k4) =
             (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         let stage =
             |k: &[f64], f: f64| -> Vec<f64> { x0.iter().zip(k).map(|(x, k)| x + f * k).collect() };
-        derivative_at(&x0, &mut k1);
-        derivative_at(&stage(&k1, h / 2.0), &mut k2);
-        derivative_at(&stage(&k2, h / 2.0), &mut k3);
-        derivative_at(&stage(&k3, h), &mut k4);
+        derivative_at(&x0, 0.0, &mut k1);
+        derivative_at(&stage(&k1, h / 2.0), h / 2.0, &mut k2);
+        derivative_at(&stage(&k2, h / 2.0), h / 2.0, &mut k3);
+        derivative_at(&stage(&k3, h), h, &mut k4);
         let next: Vec<f64> = (0..n)
             .map(|i| x0[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
             .collect();
+        if let Some(reason) = self.model().blade_divergence(&next) {
+            return Err(RunError::Diverged {
+                time_s: t_s + h,
+                reason,
+            });
+        }
         if next.iter().any(|x| !x.is_finite()) {
             return Err(RunError::Diverged {
-                time_s: self.time_s,
+                time_s: t_s,
                 reason: "a component state (dynamic inflow) is not finite".into(),
             });
         }
-        self.component_states = next;
-        Ok(())
+        Ok(next)
     }
 
     /// What the run's rotor solves have cost so far.

@@ -19,7 +19,10 @@ use crate::dynamics::{MassProperties, Wrench};
 use crate::geometry::ReferenceFrame;
 use crate::input::InputError;
 use crate::inputs::ActuatorLimits;
-use crate::rotor::{ControlSensitivity, RotorComponent, RotorRole, RotorSolution, SolveStart};
+use crate::rotor::{
+    ControlSensitivity, DIVERGED_FLAP_RAD, Flapping, RotorComponent, RotorRole, RotorSolution,
+    SolveStart,
+};
 use crate::sas::Sas;
 use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
@@ -259,10 +262,15 @@ impl Model {
         mut each: impl FnMut(usize, Wrench),
     ) {
         let mut scratch = Vec::new();
+        let mut offset = 0;
         for (i, (r, s)) in self.rotors.iter().zip(solutions).enumerate() {
+            let rotor_input = ComponentInput {
+                states: rotor_states(input.states, &mut offset, r.state_count()),
+                ..*input
+            };
             each(
                 i,
-                r.loads_from(input, s, periodic, slot(&mut telemetry, &mut scratch, i)),
+                r.loads_from(&rotor_input, s, periodic, slot(&mut telemetry, &mut scratch, i)),
             );
         }
         let airframe_input = ComponentInput {
@@ -314,6 +322,81 @@ impl Model {
             }
         }
         states
+    }
+
+    /// This model with every rotor's flapping quasi-static: what trim and linearization
+    /// take (the periodic orbit a dynamic rotor starts on is the harmonic-balance solution
+    /// at the trim, [`Model::states_on_orbit`]). Borrowed when no rotor flaps dynamically.
+    pub fn with_quasi_static_flapping(&self) -> std::borrow::Cow<'_, Model> {
+        if self.rotors.iter().all(|r| r.flapping() == Flapping::QuasiStatic) {
+            return std::borrow::Cow::Borrowed(self);
+        }
+        let mut model = self.clone();
+        for r in &mut model.rotors {
+            *r = r
+                .clone()
+                .with_flapping(Flapping::QuasiStatic)
+                .expect("quasi-static flapping is valid on every rotor");
+        }
+        std::borrow::Cow::Owned(model)
+    }
+
+    /// All states at `input` from the states of [`Model::with_quasi_static_flapping`]
+    /// (`quasi_static_states`, a trim's): each rotor's inflow states as given, then its blade
+    /// states on the periodic orbit there ([`RotorComponent::states_on_orbit`]), each rotor
+    /// in the wake of the lifting rotors before it. `None` if the count does not fit.
+    pub fn states_on_orbit(
+        &self,
+        input: &ComponentInput,
+        quasi_static_states: &[f64],
+    ) -> Option<Vec<f64>> {
+        let quasi_static = self.with_quasi_static_flapping();
+        if quasi_static.state_count() != quasi_static_states.len() {
+            return None;
+        }
+        let mut states = Vec::with_capacity(self.state_count());
+        let (mut offset, mut input) = (0, *input);
+        for (r, q) in self.rotors.iter().zip(&quasi_static.rotors) {
+            let inflow = rotor_states(quasi_static_states, &mut offset, q.state_count());
+            let start = states.len();
+            states.extend_from_slice(inflow);
+            states.resize(start + r.state_count(), 0.0);
+            input.states = inflow;
+            r.states_on_orbit(&input, inflow, &mut states[start + inflow.len()..]);
+            if r.role() == RotorRole::Lifting {
+                input.rotor_wake = Some(RotorComponent::wake(&q.solve(&input)));
+            }
+        }
+        Some(states)
+    }
+
+    /// Sub-steps the component states need over a step of `dt_s`: the most any rotor's
+    /// blade states need to keep within its azimuth step ([`RotorComponent::substeps`]).
+    pub fn state_substeps(&self, dt_s: f64) -> usize {
+        self.rotors
+            .iter()
+            .map(|r| r.substeps(dt_s))
+            .max()
+            .unwrap_or(1)
+    }
+
+    /// Why the blade states in `states` (all the model's) count as diverged, if they do: the
+    /// first blade not finite or flapped beyond ±90°, named by rotor and blade.
+    pub fn blade_divergence(&self, states: &[f64]) -> Option<String> {
+        let mut offset = 0;
+        self.rotors.iter().find_map(|r| {
+            let own = rotor_states(states, &mut offset, r.state_count());
+            r.diverged_blade(own).map(|(b, beta)| {
+                format!(
+                    "rotor `{}` blade {b} (blade = {} in the files, the log's blade{b}_…) flaps \
+                     {:.1} deg, beyond ±{:.0} deg (or is not finite)",
+                    r.name(),
+                    b + 1,
+                    beta.to_degrees(),
+                    DIVERGED_FLAP_RAD.to_degrees()
+                )
+            })
+        })
     }
 
     /// d(states)/dt of all states; `input.states` holds them all.

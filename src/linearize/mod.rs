@@ -201,6 +201,9 @@ pub fn linearize(
     if let Some((name, value)) = steps.invalid() {
         return Err(LinearizeError::InvalidStep { name, value });
     }
+    // About the trim with quasi-static flapping (the blade states are not linearized).
+    let quasi_static = model.with_quasi_static_flapping();
+    let model = &*quasi_static;
     let n_c = model.state_count();
     if point.component_states.len() != n_c {
         return Err(LinearizeError::StateCount {

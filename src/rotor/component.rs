@@ -8,6 +8,7 @@
 //! ([`RotorComponent::loads_from`]): the executive holds the solutions between steps, so the two
 //! stages are kept apart here.
 
+use super::blade_states::{FLAP_STATES_PER_BLADE, Flapping};
 use super::data::{Rotation, RotorData};
 use super::inflow::{InflowDistribution, pitt_peters_derivative};
 use super::solution::{HubLoad, RotorSolution};
@@ -130,6 +131,8 @@ pub struct RotorComponent {
     /// Its exposure to the lifting rotor's wake (TR 67-63 §7.6, K_FTR for a tail rotor): the
     /// wake's downwash K λ_i ΩR is added to the air at the hub. None by default.
     downwash: Downwash,
+    /// Quasi-static (default) or dynamic flapping ([`super::blade_states`]).
+    flapping: Flapping,
 }
 
 impl RotorComponent {
@@ -147,6 +150,7 @@ impl RotorComponent {
             inflow: InflowModel::Momentum,
             mixing: ControlMixing::for_role(role),
             downwash: Downwash::none(),
+            flapping: Flapping::QuasiStatic,
         })
     }
 
@@ -154,6 +158,32 @@ impl RotorComponent {
     pub fn with_inflow(mut self, inflow: InflowModel) -> Self {
         self.inflow = inflow;
         self
+    }
+
+    /// The same rotor with another flapping model. Dynamic flapping needs blades rigid in
+    /// torsion and a positive azimuth step (errors name the keys of [`super::RotorSpec`]).
+    pub fn with_flapping(mut self, flapping: Flapping) -> Result<Self, KeyError> {
+        if let Flapping::Dynamic { azimuth_step_rad } = flapping {
+            if !(azimuth_step_rad.is_finite() && azimuth_step_rad > 0.0) {
+                return Err(KeyError::new(
+                    "azimuth_step",
+                    format!(
+                        "must be a positive angle, got {:.6} deg",
+                        azimuth_step_rad.to_degrees()
+                    ),
+                ));
+            }
+            if self.rotor.data().blades.iter().any(|b| b.torsion.is_some()) {
+                return Err(KeyError::new(
+                    "flapping",
+                    "\"dynamic\" needs blades rigid in torsion: this rotor's blades have \
+                     torsion data (torsion_frequency, pitch_inertia), whose elastic pitch only \
+                     the quasi-static flapping solves",
+                ));
+            }
+        }
+        self.flapping = flapping;
+        Ok(self)
     }
 
     /// The same rotor in the lifting rotor's wake with interference factor `downwash`.
@@ -172,6 +202,7 @@ impl RotorComponent {
             inflow: self.inflow,
             mixing: self.mixing,
             downwash: self.downwash.clone(),
+            flapping: self.flapping,
         })
     }
 
@@ -190,6 +221,9 @@ impl RotorComponent {
     pub fn mixing(&self) -> &ControlMixing {
         &self.mixing
     }
+    pub fn flapping(&self) -> Flapping {
+        self.flapping
+    }
 
     /// This rotor's controls at the pilot's `pitch`.
     pub fn controls(&self, pitch: &BladePitch) -> RotorControls {
@@ -202,20 +236,94 @@ impl RotorComponent {
         self.rotor.data().rotor_speed_rad_s * time_s
     }
 
-    /// How many dynamic states the rotor has: 3 with Pitt-Peters inflow, none otherwise.
+    /// How many dynamic states the rotor has: 3 with Pitt-Peters inflow, then with dynamic
+    /// flapping [`FLAP_STATES_PER_BLADE`] per blade ([`super::blade_states`]).
     pub fn state_count(&self) -> usize {
+        self.inflow_state_count() + self.blade_state_count()
+    }
+
+    fn inflow_state_count(&self) -> usize {
         match self.inflow {
             InflowModel::PittPeters => PITT_PETERS_STATES.len(),
             _ => 0,
         }
     }
 
-    /// Names of the states, [`RotorComponent::state_count`] of them.
+    fn blade_state_count(&self) -> usize {
+        match self.flapping {
+            Flapping::Dynamic { .. } => self.rotor.blade_state_count(),
+            Flapping::QuasiStatic => 0,
+        }
+    }
+
+    /// Names of the states, [`RotorComponent::state_count`] of them: the inflow states, then
+    /// `blade<b>_flap_rad` and `blade<b>_flap_rate_rad_s` for each blade (b 0-based).
     pub fn state_names(&self) -> Vec<String> {
-        PITT_PETERS_STATES[..self.state_count()]
+        let mut names: Vec<String> = PITT_PETERS_STATES[..self.inflow_state_count()]
             .iter()
             .map(|s| s.to_string())
-            .collect()
+            .collect();
+        if self.blade_state_count() > 0 {
+            for b in 0..self.rotor.data().blade_count {
+                names.push(format!("blade{b}_flap_rad"));
+                names.push(format!("blade{b}_flap_rate_rad_s"));
+            }
+        }
+        names
+    }
+
+    /// The rotor's states split into the inflow states and the blade states, if `states`
+    /// holds them all (empty: not integrated, the quasi-static form).
+    fn split_states<'s>(&self, states: &'s [f64]) -> Option<(&'s [f64], &'s [f64])> {
+        (states.len() == self.state_count() && !states.is_empty())
+            .then(|| states.split_at(self.inflow_state_count()))
+    }
+
+    /// The blade states in `states` (this rotor's), when the flapping is dynamic and they
+    /// are there.
+    fn blade_states<'s>(&self, states: &'s [f64]) -> Option<&'s [f64]> {
+        self.split_states(states)
+            .map(|(_, blades)| blades)
+            .filter(|b| !b.is_empty())
+    }
+
+    /// Sub-steps the blade-state integration needs over `dt_s` to stay within the azimuth
+    /// step (1 without dynamic flapping).
+    pub fn substeps(&self, dt_s: f64) -> usize {
+        match self.flapping {
+            Flapping::Dynamic { azimuth_step_rad } => {
+                let turn = self.rotor.data().rotor_speed_rad_s * dt_s / azimuth_step_rad;
+                (turn.ceil() as usize).max(1)
+            }
+            Flapping::QuasiStatic => 1,
+        }
+    }
+
+    /// The first blade of this rotor (0-based) whose state in `states` (this rotor's) is not
+    /// finite or flaps beyond ±90°, with its flap angle, rad.
+    pub fn diverged_blade(&self, states: &[f64]) -> Option<(usize, f64)> {
+        self.blade_states(states)
+            .and_then(|b| self.rotor.diverged_blade(b))
+    }
+
+    /// The dynamic rotor at `input` with its blades at `blades`, and the blade states'
+    /// derivatives in `rates` when given.
+    fn evaluate_blades(
+        &self,
+        input: &ComponentInput,
+        blades: &[f64],
+        rates: Option<&mut [f64]>,
+    ) -> RotorSolution {
+        let inflow = self.inflow_at(input);
+        let input = self.in_wake(input);
+        self.rotor.evaluate_blade_states(
+            &self.rotor.hub_motion(&input),
+            &self.controls(input.controls),
+            inflow,
+            self.blade0_azimuth_rad(input.time_s),
+            blades,
+            rates,
+        )
     }
 
     /// The input as this rotor sees it: the lifting rotor's downwash, where the rotor sits in
@@ -250,7 +358,13 @@ impl RotorComponent {
     /// [`RotorComponent::solve`] from `start`: with [`SolveStart::From`] a converged solution
     /// of this rotor (a time-domain run's last) starts the iteration, and the result equals
     /// the cold start's to the solver tolerance ([`Rotor::solve_from`]).
+    ///
+    /// With dynamic flapping and its states in `input.states`, the rotor's instantaneous
+    /// state instead ([`Rotor::evaluate_blade_states`]): nothing is solved.
     pub fn solve_from(&self, input: &ComponentInput, start: SolveStart) -> RotorSolution {
+        if let Some(blades) = self.blade_states(input.states) {
+            return self.evaluate_blades(input, blades, None);
+        }
         self.solve_inflow(input, self.inflow_at(input), start)
     }
 
@@ -262,6 +376,13 @@ impl RotorComponent {
         input: &ComponentInput,
         base: &RotorSolution,
     ) -> ControlSensitivity {
+        if self.blade_states(input.states).is_some() {
+            // Evaluated afresh at every step ([`RotorComponent::at_input`]): no prediction.
+            return ControlSensitivity {
+                base: *base,
+                moved: [*base; 3],
+            };
+        }
         let inflow = self.inflow_at(input);
         let input = self.in_wake(input);
         let motion = self.rotor.hub_motion(&input);
@@ -281,7 +402,13 @@ impl RotorComponent {
 
     /// `solution`, predicted for `input` between solves, with the blade-element conditions of
     /// `input` ([`Rotor::at_conditions`]).
+    ///
+    /// A rotor with dynamic flapping is evaluated at `input` afresh: its blade states are
+    /// the executive's, and an evaluation costs one pass over the blades.
     pub fn at_input(&self, input: &ComponentInput, solution: &RotorSolution) -> RotorSolution {
+        if let Some(blades) = self.blade_states(input.states) {
+            return self.evaluate_blades(input, blades, None);
+        }
         let inflow = self.inflow_at(input);
         let input = self.in_wake(input);
         self.rotor.at_conditions(
@@ -295,8 +422,8 @@ impl RotorComponent {
     /// How the inflow is found at `input`: from this rotor's Pitt-Peters states in
     /// `input.states`, or by momentum theory.
     fn inflow_at(&self, input: &ComponentInput) -> InflowInput {
-        match (self.inflow, input.states) {
-            (InflowModel::PittPeters, [lambda0, lambda_sin, lambda_cos]) => {
+        match (self.inflow, self.split_states(input.states)) {
+            (InflowModel::PittPeters, Some(([lambda0, lambda_sin, lambda_cos], _))) => {
                 InflowInput::Prescribed(InflowDistribution {
                     lambda0: *lambda0,
                     lambda_sin: *lambda_sin,
@@ -328,26 +455,70 @@ impl RotorComponent {
     }
 
     /// Quasi-static starting values of the states at `input`: the momentum-theory inflow,
-    /// uniform, no gradients.
+    /// uniform, no gradients; then the blades on their periodic orbit with that inflow
+    /// ([`RotorComponent::states_on_orbit`]).
     pub fn initial_states(&self, input: &ComponentInput, states: &mut [f64]) {
+        let n_inflow = self.inflow_state_count();
         if self.inflow == InflowModel::PittPeters {
             let s = self.solve_with(input, self.momentum_inflow());
-            states.copy_from_slice(&[s.inflow.lambda0, s.inflow.lambda_sin, s.inflow.lambda_cos]);
+            states[..n_inflow].copy_from_slice(&[
+                s.inflow.lambda0,
+                s.inflow.lambda_sin,
+                s.inflow.lambda_cos,
+            ]);
         }
+        let inflow_states = states[..n_inflow].to_vec();
+        self.states_on_orbit(input, &inflow_states, &mut states[n_inflow..]);
+    }
+
+    /// With dynamic flapping, the blade states on the periodic orbit at `input`: the
+    /// harmonic-balance solution with the inflow states `inflow_states` (this rotor's, as
+    /// trim leaves them), each blade at its azimuth at `input.time_s`
+    /// ([`Rotor::blade_states_on_orbit`]). Nothing without dynamic flapping.
+    pub fn states_on_orbit(
+        &self,
+        input: &ComponentInput,
+        inflow_states: &[f64],
+        blade_states: &mut [f64],
+    ) {
+        if self.blade_state_count() == 0 {
+            return;
+        }
+        let mut all = inflow_states.to_vec();
+        all.resize(self.state_count(), 0.0);
+        let inflow = self.inflow_at(&ComponentInput {
+            states: &all,
+            ..*input
+        });
+        let solution = self.solve_inflow(input, inflow, SolveStart::Cold);
+        self.rotor.blade_states_on_orbit(
+            &solution,
+            self.blade0_azimuth_rad(input.time_s),
+            blade_states,
+        );
     }
 
     /// d(states)/dt at `input`, whose `states` are this rotor's current ones (Pitt-Peters,
     /// [`pitt_peters_derivative`]).
+    ///
+    /// With dynamic flapping the blade states' rates too, and the Pitt-Peters forcing is the
+    /// blades' instantaneous one.
     pub fn state_derivative(&self, input: &ComponentInput, derivative: &mut [f64]) {
+        let Some((inflow_states, blades)) = self.split_states(input.states) else {
+            return;
+        };
+        let (inflow_rates, blade_rates) = derivative.split_at_mut(inflow_states.len());
+        let dynamic = (!blades.is_empty())
+            .then(|| self.evaluate_blades(input, blades, Some(blade_rates)));
         if let (InflowModel::PittPeters, [lambda0, lambda_sin, lambda_cos]) =
-            (self.inflow, input.states)
+            (self.inflow, inflow_states)
         {
             let state = InflowDistribution {
                 lambda0: *lambda0,
                 lambda_sin: *lambda_sin,
                 lambda_cos: *lambda_cos,
             };
-            let s = self.solve_with(input, InflowInput::Prescribed(state));
+            let s = dynamic.unwrap_or_else(|| self.solve_with(input, InflowInput::Prescribed(state)));
             let d = pitt_peters_derivative(
                 state,
                 s.forcing,
@@ -355,7 +526,7 @@ impl RotorComponent {
                 s.climb_inflow_ratio,
                 self.rotor.data().rotor_speed_rad_s,
             );
-            derivative.copy_from_slice(&[d.lambda0, d.lambda_sin, d.lambda_cos]);
+            inflow_rates.copy_from_slice(&[d.lambda0, d.lambda_sin, d.lambda_cos]);
         }
     }
 
@@ -363,8 +534,10 @@ impl RotorComponent {
     /// hub centre: with `periodic` forcing a lifting rotor's instantaneous load of every blade
     /// at its own azimuth ([`Rotor::hub_load_at`], blade 0 at Ω t; the RTVIB method,
     /// ARL-TR-75 §4), otherwise the revolution mean.
+    /// A rotor with dynamic flapping always applies its solution's load, which is already
+    /// the instantaneous one of its blades.
     pub fn hub_load(&self, solution: &RotorSolution, time_s: f64, periodic: bool) -> HubLoad {
-        if periodic && self.role == RotorRole::Lifting {
+        if periodic && self.role == RotorRole::Lifting && self.flapping == Flapping::QuasiStatic {
             self.rotor
                 .hub_load_at(solution, self.blade0_azimuth_rad(time_s))
         } else {
@@ -384,7 +557,8 @@ impl RotorComponent {
     ) -> Wrench {
         let hub = self.hub_load(solution, input.time_s, periodic);
         let controls = self.controls(input.controls);
-        self.push_telemetry(solution, &hub, &controls, input.time_s, telemetry);
+        let blades = self.blade_states(input.states);
+        self.push_telemetry(solution, &hub, &controls, input.time_s, blades, telemetry);
         self.rotor.hub_wrench_at_cg(&hub)
     }
 
@@ -417,6 +591,7 @@ impl RotorComponent {
         applied: &HubLoad,
         controls: &RotorControls,
         time_s: f64,
+        blade_states: Option<&[f64]>,
         telemetry: &mut Vec<f64>,
     ) {
         let context = TelemetryContext {
@@ -434,6 +609,7 @@ impl RotorComponent {
             let flap = self.rotor.blade_flap(solution, b);
             let blade = BladeContext {
                 flap: flap.as_ref(),
+                flap_state_rad: blade_states.map(|s| s[FLAP_STATES_PER_BLADE * b]),
                 azimuth_rad: psi0 + TAU * b as f64 / n as f64,
                 tip_radius_m: blade.tip_radius_m,
             };
@@ -569,6 +745,8 @@ const AZIMUTH_FIELD: &str = "azimuth_deg";
 /// What one blade's logged values are read from.
 struct BladeContext<'a> {
     flap: Option<&'a super::solution::BladeFlap>,
+    /// With dynamic flapping, the blade's own flap angle state, rad.
+    flap_state_rad: Option<f64>,
     /// The blade's own azimuth ψ₀ + 2πb/N, rad.
     azimuth_rad: f64,
     tip_radius_m: f64,
@@ -583,12 +761,15 @@ impl BladeContext<'_> {
 /// A logged blade value: its field name after `blade<b>_` and where it comes from.
 type BladeField = (&'static str, fn(&BladeContext) -> f64);
 
-/// Each blade's logged values: its flap angle at its own azimuth (all solved harmonics), its
-/// first-harmonic flapping a₀, a₁, b₁, and its tip radius (shorter than its neighbours' for a
+/// Each blade's logged values: its flap angle at its own azimuth (all solved harmonics; with
+/// dynamic flapping its state), its first-harmonic flapping a₀, a₁, b₁ (with dynamic
+/// flapping the rotor's multiblade coordinates), and its tip radius (shorter than its neighbours' for a
 /// damaged blade).
 const BLADE_TELEMETRY: [BladeField; 5] = [
     ("flap_deg", |b| {
-        b.flap(|f| f.angle_at(b.azimuth_rad).0).to_degrees()
+        b.flap_state_rad
+            .unwrap_or_else(|| b.flap(|f| f.angle_at(b.azimuth_rad).0))
+            .to_degrees()
     }),
     ("a0_deg", |b| b.flap(|f| f.a0_rad()).to_degrees()),
     ("a1_deg", |b| b.flap(|f| f.a1_rad()).to_degrees()),

@@ -4,6 +4,8 @@
 //! * `blade`: per-blade data (so a damaged blade can differ), `airfoil`: section data.
 //! * `data`: the rotor description (plain SI) and its validation.
 //! * `solver`: the built [`Rotor`] and its Newton solution of flapping and inflow.
+//! * `blade_states`: dynamic flapping, each blade's flap angle and rate as states integrated
+//!   in time ([`Flapping::Dynamic`]).
 //! * `element`, `section`: the blade-element kinematics and section forces.
 //! * `inflow`: Glauert momentum, ground effect, Pitt-Peters state derivative.
 //! * `component`: [`RotorComponent`], a rotor as the aircraft carries it (role, control
@@ -21,6 +23,7 @@
 
 mod airfoil;
 mod blade;
+mod blade_states;
 mod component;
 mod data;
 mod element;
@@ -34,6 +37,9 @@ mod spec;
 mod track;
 
 pub use airfoil::{Airfoil, AirfoilTable, LinearAirfoil, SectionCoefficients};
+pub use blade_states::{
+    DEFAULT_AZIMUTH_STEP_DEG, DIVERGED_FLAP_RAD, FLAP_STATES_PER_BLADE, Flapping,
+};
 pub use blade::{Blade, BladeMassMoments, BladeTorsion, DEFAULT_TIP_LOSS_FACTOR};
 pub use component::{ControlMixing, InflowModel, PITT_PETERS_STATES, RotorComponent, RotorRole};
 pub use data::{
@@ -45,7 +51,7 @@ pub use quadrature::{gauss_legendre, gauss_legendre_on};
 pub use solution::{BladeFlap, HubLoad, RotorSolution};
 pub use solver::{HubMotion, InflowInput, Rotor, RotorControls, SolveStart};
 pub use spec::{
-    AirfoilSpec, BladeSpec, GroundEffectSpec, LOCK_NUMBER_REFERENCE_DENSITY_KG_M3, QuadratureSpec,
+    AirfoilSpec, BladeSpec, FlappingKind, GroundEffectSpec, LOCK_NUMBER_REFERENCE_DENSITY_KG_M3, QuadratureSpec,
     RotationalDamping, RotationalStiffness, RotorKind, RotorSpec, SolverSpec,
 };
 pub use track::{CONTROL_STEP_RAD, ControlSensitivity, SolutionTrack};

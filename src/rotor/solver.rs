@@ -38,6 +38,7 @@ mod start;
 mod sweep;
 
 use assemble::Cost;
+pub(crate) use conditions::Flow;
 use newton::Jacobian;
 
 use super::blade::Blade;
@@ -427,6 +428,43 @@ impl Rotor {
         } else {
             nc
         }
+    }
+}
+
+/// What the time-domain blade states (`super::blade_states`) read of the rotor: the same
+/// blades, stations, flight conditions and frame mirroring the harmonic balance uses, so that
+/// both flapping models evaluate one blade-element model.
+impl Rotor {
+    /// Blade `blade`'s data, stations and centrifugal correction (see [`DistinctBlade`]).
+    pub(crate) fn blade_element_parts(&self, blade: usize) -> (&Blade, &[Station], [f64; 2]) {
+        let d = &self.distinct[self.blade_to_distinct[blade]];
+        (&d.blade, &d.stations, d.centrifugal_correction)
+    }
+    /// The distinct-blade index of blade `blade`, and how many distinct blades there are.
+    pub(crate) fn distinct_index(&self, blade: usize) -> (usize, usize) {
+        (self.blade_to_distinct[blade], self.distinct.len())
+    }
+    /// The fixed inputs of an evaluation ([`Rotor::solve_from`]'s).
+    pub(crate) fn flow_of(
+        &self,
+        motion: &HubMotion,
+        controls: &RotorControls,
+        inflow: InflowInput,
+    ) -> Flow {
+        self.flow(motion, controls, inflow)
+    }
+    /// The induced velocity (v₀, v_s, v_c), m/s, and the ground-effect factor at momentum
+    /// inflow ratio `lambda_i`.
+    pub(crate) fn induced_velocity_of(&self, flow: &Flow, lambda_i: f64) -> ([f64; 3], f64) {
+        self.inflow_at(flow, lambda_i)
+    }
+    /// A computational-frame load in the physical rotor frame.
+    pub(crate) fn physical_load(&self, load: HubLoad) -> HubLoad {
+        self.mirror_load(load)
+    }
+    /// True for a clockwise rotor (solved mirrored).
+    pub(crate) fn is_mirrored(&self) -> bool {
+        self.mirrored()
     }
 }
 

@@ -26,7 +26,8 @@
 //! inflow) or `"hover_momentum"` (RTVIB's, for comparisons) instead of the default momentum
 //! inflow. Optional for both: `solidity` instead of
 //! the blade chord,
-//! `section_model`, `quadrature`, `solver` (defaults below, main and tail rotors apart) and
+//! `section_model`, `flapping = "dynamic"` (each blade's flap integrated in time, with
+//! `azimuth_step = "5 deg"` its largest step), `quadrature`, `solver` (defaults below, main and tail rotors apart) and
 //! `ground_effect = { ground_elevation = "0 ft" }` (Cheeseman-Bennett on the momentum inflow).
 //!
 //! Errors name the key relative to the component (`blade.chord`, `blades[2].radius`); the
@@ -40,6 +41,7 @@ pub use airfoil::AirfoilSpec;
 pub use blade::{BladeSpec, LOCK_NUMBER_REFERENCE_DENSITY_KG_M3};
 pub use quantities::{RotationalDamping, RotationalStiffness};
 
+use super::blade_states::{DEFAULT_AZIMUTH_STEP_DEG, Flapping};
 use super::component::{InflowModel, RotorComponent, RotorRole};
 use super::data::{
     GroundEffect, HubLoads, Orientation, Quadrature, Rotation, RotorData, SectionModel,
@@ -140,6 +142,14 @@ pub struct RotorSpec {
     /// Main rotor: `"quasi_static"` torsion for RTVIB comparisons; default `"dynamic"`.
     #[serde(default)]
     pub torsion_dynamics: Option<TorsionDynamics>,
+    /// `"quasi_static"` (default, harmonic balance) or `"dynamic"` (each blade's flap
+    /// integrated in time, [`super::Flapping::Dynamic`]).
+    #[serde(default)]
+    pub flapping: Option<FlappingKind>,
+    /// With `flapping = "dynamic"`: the largest rotor azimuth of one blade-state step
+    /// (default [`super::DEFAULT_AZIMUTH_STEP_DEG`]).
+    #[serde(default)]
+    pub azimuth_step: Option<Angle>,
     #[serde(default)]
     pub quadrature: Option<QuadratureSpec>,
     #[serde(default)]
@@ -150,6 +160,14 @@ pub struct RotorSpec {
     /// §7.6 K_FTR) or a factor against wake skew; default outside the wake.
     #[serde(default)]
     pub downwash: Option<DownwashSpec>,
+}
+
+/// The `flapping` key.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FlappingKind {
+    QuasiStatic,
+    Dynamic,
 }
 
 /// The two uses of a [`RotorSpec`].
@@ -206,10 +224,23 @@ impl RotorSpec {
             Some(d) => d.build().map_err(|e| e.within("downwash"))?,
             None => Downwash::none(),
         };
-        Ok(RotorComponent::new(self.name.clone(), role, data)
+        let flapping = match (self.flapping, self.azimuth_step) {
+            (Some(FlappingKind::Dynamic), step) => Flapping::Dynamic {
+                azimuth_step_rad: step.map_or(DEFAULT_AZIMUTH_STEP_DEG.to_radians(), Angle::si),
+            },
+            (_, Some(_)) => {
+                return Err(KeyError::new(
+                    "azimuth_step",
+                    "applies to `flapping = \"dynamic\"` only",
+                ));
+            }
+            (_, None) => Flapping::QuasiStatic,
+        };
+        RotorComponent::new(self.name.clone(), role, data)
             .map_err(map_data_key)?
             .with_inflow(self.inflow.unwrap_or_default())
-            .with_downwash(downwash))
+            .with_downwash(downwash)
+            .with_flapping(flapping)
     }
 
     /// The plain-SI rotor description. Blades are validated here with keys of this spec;

@@ -303,6 +303,9 @@ pub fn trim_from(
     gravity_m_s2: f64,
     start: Vector6<f64>,
 ) -> Result<TrimPoint, TrimError> {
+    // A rotor with dynamic flapping trims on its periodic orbit: the harmonic balance's.
+    let quasi_static = model.with_quasi_static_flapping();
+    let model = &*quasi_static;
     let air = isa(condition.pressure_altitude_m, condition.temperature)
         .map_err(|e| TrimError::Atmosphere(e.to_string()))?;
     let n_states = model.state_count();

@@ -10,22 +10,22 @@ use nalgebra::Vector3;
 /// rotor, controls, section options), the advance and climb ratios, the inflow choice and the
 /// scales of the momentum equation.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Flow {
+pub(crate) struct Flow {
     /// Conditions of the blade sweeps; `inflow_m_s` is set per iterate by [`Rotor::inflow_at`].
-    pub(super) cond: Conditions,
+    pub(crate) cond: Conditions,
     /// μ = V_xy/ΩR and λ_c = V_z/ΩR relative to the shaft.
-    pub(super) mu: f64,
-    pub(super) lambda_climb: f64,
+    pub(crate) mu: f64,
+    pub(crate) lambda_climb: f64,
     /// The μ and λ_c the momentum equation sees: none in RTVIB's hover form.
-    pub(super) mu_momentum: f64,
-    pub(super) climb_momentum: f64,
-    pub(super) inflow: InflowInput,
-    pub(super) hub_height_m: Option<f64>,
-    pub(super) tip_speed_m_s: f64,
+    pub(crate) mu_momentum: f64,
+    pub(crate) climb_momentum: f64,
+    pub(crate) inflow: InflowInput,
+    pub(crate) hub_height_m: Option<f64>,
+    pub(crate) tip_speed_m_s: f64,
     /// ρπR²(ΩR)², N: C_T = T / this.
-    pub(super) thrust_scale_n: f64,
+    pub(crate) thrust_scale_n: f64,
     /// α_c of the hub velocity, rad.
-    pub(super) disc_angle_of_attack_rad: f64,
+    pub(crate) disc_angle_of_attack_rad: f64,
 }
 
 impl Flow {

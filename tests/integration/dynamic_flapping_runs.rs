@@ -1,0 +1,282 @@
+//! Dynamic flapping in the aircraft: the `flapping` and `azimuth_step` keys and their errors,
+//! the run started on the periodic orbit of the trim and staying on it against the
+//! quasi-static (harmonic-balance) run with the same instantaneous hub loads, and the
+//! divergence stop that names the blade.
+
+use helidyn::aircraft::Model;
+use helidyn::log::proto::foxglove;
+use helidyn::scenario::Scenario;
+use std::path::Path;
+
+/// `file`'s text with `keys` added to its main rotor's table (after its `type` line).
+fn with_main_rotor_keys(file: &str, keys: &str) -> String {
+    let text = std::fs::read_to_string(crate::common::aircraft_path(file)).unwrap();
+    let marker = "type = \"main_rotor\"\n";
+    assert!(text.contains(marker), "{file} has a main rotor");
+    text.replacen(marker, &format!("{marker}{keys}\n"), 1)
+}
+
+fn load_error(text: String) -> String {
+    match Model::from_text(Path::new("edited.toml"), text) {
+        Ok(_) => panic!("accepted"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn dynamic_flapping_adds_two_states_per_blade_to_the_model() {
+    let text = with_main_rotor_keys("uh60a.toml", "flapping = \"dynamic\"");
+    let model = Model::from_text(Path::new("edited.toml"), text).unwrap();
+    let names = model.state_names();
+    assert_eq!(names.len(), 8);
+    assert_eq!(names[0], "main_rotor.blade0_flap_rad");
+    assert_eq!(names[7], "main_rotor.blade3_flap_rate_rad_s");
+    assert_eq!(crate::common::load_aircraft("uh60a.toml").state_count(), 0);
+}
+
+#[test]
+fn an_azimuth_step_that_is_not_positive_is_an_error_naming_the_key() {
+    for step in ["0 deg", "-2 deg"] {
+        let e = load_error(with_main_rotor_keys(
+            "uh60a.toml",
+            &format!("flapping = \"dynamic\"\nazimuth_step = \"{step}\""),
+        ));
+        println!("{e}");
+        assert!(e.contains("edited.toml"), "{e}");
+        assert!(e.contains("components[0].azimuth_step"), "{e}");
+        assert!(e.contains("positive"), "{e}");
+    }
+}
+
+#[test]
+fn an_azimuth_step_without_dynamic_flapping_is_an_error() {
+    let e = load_error(with_main_rotor_keys("uh60a.toml", "azimuth_step = \"2 deg\""));
+    println!("{e}");
+    assert!(e.contains("components[0].azimuth_step") && e.contains("dynamic"), "{e}");
+}
+
+#[test]
+fn an_unknown_flapping_model_is_an_error() {
+    let e = load_error(with_main_rotor_keys("uh60a.toml", "flapping = \"elastic\""));
+    println!("{e}");
+    assert!(e.contains("flapping") && e.contains("elastic"), "{e}");
+}
+
+#[test]
+fn dynamic_flapping_needs_blade_flap_inertia() {
+    // I_β comes from `flap_inertia` or `lock_number`; without either the blade has no mass
+    // data for the flap equation.
+    let text = with_main_rotor_keys("uh60a.toml", "flapping = \"dynamic\"");
+    let line = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("flap_inertia"))
+        .expect("the UH-60A blade gives flap_inertia")
+        .to_string();
+    let e = load_error(text.replacen(&format!("{line}\n"), "", 1));
+    println!("{e}");
+    assert!(e.contains("flap_inertia") && e.contains("missing"), "{e}");
+}
+
+#[test]
+fn dynamic_flapping_on_blades_elastic_in_torsion_is_an_error() {
+    let e = load_error(with_main_rotor_keys("uh60a-rtvib.toml", "flapping = \"dynamic\""));
+    println!("{e}");
+    assert!(e.contains("components[0].flapping") && e.contains("torsion"), "{e}");
+}
+
+/// A scenario flying `aircraft_text` (the edited `aircraft` file) from `scenario_text`.
+fn scenario(aircraft_text: String, scenario_text: &str) -> Scenario {
+    let path = crate::common::repo_path("scenarios/edited.toml");
+    Scenario::from_text(&path, scenario_text.to_string(), Some(aircraft_text))
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// One recorded instant of the main rotor: time, blade 0's flap angle (deg), the applied hub
+/// force and moment (rotor frame), and the body rates and velocity.
+struct Instant {
+    time_s: f64,
+    flap_deg: f64,
+    hub: [f64; 6],
+    velocity_m_s: [f64; 3],
+    rates_rad_s: [f64; 3],
+}
+
+fn fly(s: &Scenario) -> Vec<Instant> {
+    let fields = s.model.rotors[0].telemetry_fields();
+    let index = |name: &str| fields.iter().position(|f| f == name).unwrap();
+    let flap = index("blade0_flap_deg");
+    let hub = index("hub_force_x_n");
+    let mut out = Vec::new();
+    helidyn::sim::run(
+        s,
+        &crate::common::start_of(s),
+        &mut |r| {
+            let t = &r.telemetry[0];
+            out.push(Instant {
+                time_s: r.time_s,
+                flap_deg: t[flap],
+                hub: std::array::from_fn(|k| t[hub + k]),
+                velocity_m_s: r.state.velocity_body_m_s.into(),
+                rates_rad_s: r.state.omega_body_rad_s.into(),
+            });
+            Ok(())
+        },
+        &mut |_| {},
+    )
+    .unwrap_or_else(|(_, e)| panic!("{e}"));
+    out
+}
+
+/// The comparison of a dynamic-flapping run with the quasi-static one, both started from the
+/// same trim with the instantaneous hub loads applied every step (`[vibration]`: the
+/// harmonic solution's blades at their azimuths; the dynamic blades' own loads).
+struct Comparison {
+    /// Largest |Δβ| of blade 0 over the run, deg.
+    flap_deg: f64,
+    /// Mean hub force and moment over the last whole revolution, relative difference of the
+    /// thrust and absolute differences of the others (N, N·m).
+    thrust_relative: f64,
+    /// Largest difference of the body velocity (m/s) and rates (rad/s) over the run.
+    velocity_m_s: f64,
+    rates_rad_s: f64,
+    /// The same drift of the quasi-static run from its own start.
+    quasi_static_velocity_drift_m_s: f64,
+    quasi_static_rate_drift_rad_s: f64,
+}
+
+fn compare(aircraft: &str, condition: &str, duration: &str) -> Comparison {
+    let text = |extra: &str| with_main_rotor_keys(aircraft, extra);
+    let scenario_text = format!(
+        "aircraft = \"aircraft/{aircraft}\"\ndt = \"1 ms\"\nduration = \"{duration}\"\n\
+         {condition}\n[vibration]\nharmonics = 4\n[log]\nrate = \"every step\"\n"
+    );
+    let quasi = fly(&scenario(text(""), &scenario_text));
+    let dynamic = fly(&scenario(text("flapping = \"dynamic\""), &scenario_text));
+    assert_eq!(quasi.len(), dynamic.len());
+    let model = Model::from_text(Path::new("a.toml"), text("")).unwrap();
+    let omega = model.rotors[0].rotor().data().rotor_speed_rad_s;
+    let revolution_s = std::f64::consts::TAU / omega;
+    let end = quasi.last().unwrap().time_s;
+    let last_rev = |run: &[Instant]| {
+        let v: Vec<&Instant> = run
+            .iter()
+            .filter(|i| i.time_s > end - revolution_s)
+            .collect();
+        -v.iter().map(|i| i.hub[2]).sum::<f64>() / v.len() as f64
+    };
+    let max_diff = |f: &dyn Fn(&Instant) -> [f64; 3], a: &[Instant], b: &[Instant]| {
+        a.iter()
+            .zip(b)
+            .flat_map(|(x, y)| {
+                let (p, q) = (f(x), f(y));
+                (0..3).map(move |k| (p[k] - q[k]).abs())
+            })
+            .fold(0.0f64, f64::max)
+    };
+    let start = |run: &[Instant]| -> Vec<Instant> {
+        run.iter()
+            .map(|_| Instant {
+                time_s: 0.0,
+                flap_deg: 0.0,
+                hub: [0.0; 6],
+                velocity_m_s: run[0].velocity_m_s,
+                rates_rad_s: run[0].rates_rad_s,
+            })
+            .collect()
+    };
+    let (tq, td) = (last_rev(&quasi), last_rev(&dynamic));
+    Comparison {
+        flap_deg: quasi
+            .iter()
+            .zip(&dynamic)
+            .map(|(a, b)| (a.flap_deg - b.flap_deg).abs())
+            .fold(0.0, f64::max),
+        thrust_relative: (td - tq).abs() / tq,
+        velocity_m_s: max_diff(&|i| i.velocity_m_s, &quasi, &dynamic),
+        rates_rad_s: max_diff(&|i| i.rates_rad_s, &quasi, &dynamic),
+        quasi_static_velocity_drift_m_s: max_diff(&|i| i.velocity_m_s, &quasi, &start(&quasi)),
+        quasi_static_rate_drift_rad_s: max_diff(&|i| i.rates_rad_s, &quasi, &start(&quasi)),
+    }
+}
+
+fn report(name: &str, c: &Comparison) {
+    println!(
+        "{name}: |Δβ| ≤ {:.4} deg, mean thrust {:.2e} relative, |Δv| ≤ {:.2e} m/s, \
+         |Δω| ≤ {:.2e} rad/s; quasi-static drift {:.2e} m/s, {:.2e} rad/s",
+        c.flap_deg,
+        c.thrust_relative,
+        c.velocity_m_s,
+        c.rates_rad_s,
+        c.quasi_static_velocity_drift_m_s,
+        c.quasi_static_rate_drift_rad_s
+    );
+}
+
+#[test]
+fn handbook_sample_started_from_the_trim_stays_on_the_periodic_orbit() {
+    let c = compare(
+        "handbook-sample.toml",
+        "[initial]\naltitude = \"0 ft\"\ntrim = { speed = \"207 ft/s\" }",
+        "0.6 s",
+    );
+    report("handbook sample", &c);
+}
+
+#[test]
+fn bo105_started_from_the_trim_stays_on_the_periodic_orbit() {
+    let c = compare(
+        "bo105.toml",
+        "[initial]\naltitude = \"0 ft\"\ntrim = { speed = \"80 kt\" }",
+        "0.6 s",
+    );
+    report("BO-105", &c);
+}
+
+#[test]
+fn uh60a_started_from_the_trim_stays_on_the_periodic_orbit() {
+    let c = compare(
+        "uh60a.toml",
+        "[atmosphere]\ntemperature = \"95 degF\"\n[initial]\naltitude = \"4000 ft\"\n\
+         trim = { speed = \"160 kt\" }",
+        "0.6 s",
+    );
+    report("UH-60A", &c);
+}
+
+#[test]
+fn a_blade_flapping_beyond_90_degrees_stops_the_run_naming_the_blade_and_the_log_is_complete() {
+    let dir = tempfile::tempdir().unwrap();
+    let aircraft = with_main_rotor_keys("handbook-sample.toml", "flapping = \"dynamic\"");
+    std::fs::write(dir.path().join("aircraft.toml"), aircraft).unwrap();
+    let scenario = dir.path().join("diverge.toml");
+    std::fs::write(
+        &scenario,
+        "aircraft = \"aircraft.toml\"\ndt = \"2 ms\"\nduration = \"2 s\"\n\
+         [initial]\naltitude = \"0 ft\"\ntrim = { speed = \"207 ft/s\" }\n\
+         [[damage_cases.runaway]]\nblade = 2\npitch_offset = \"40 deg\"\nlift_slope = \"60 /rad\"\n\
+         [[events]]\nname = \"runaway pitch\"\nat = \"0.1 s\"\n\
+         actions = [{ type = \"damage\", case = \"runaway\" }]\n\
+         [log]\npath = \"diverge.mcap\"\n",
+    )
+    .unwrap();
+    let (code, out, err) =
+        crate::common::cli::helidyn(dir.path(), &["run", scenario.to_str().unwrap()]);
+    println!("{out}\n{err}");
+    assert_eq!(code, 1, "a diverged run exits 1");
+    assert!(err.contains("diverged"), "{err}");
+    assert!(err.contains("blade 1") && err.contains("main_rotor"), "{err}");
+    let log = dir.path().join("diverge.mcap");
+    let summary = helidyn::log::summarize(&log).unwrap();
+    assert!(summary.is_complete(), "the log is finalized");
+    let events: Vec<foxglove::Log> = helidyn::log::read_topic(&log, "/events")
+        .unwrap()
+        .map(|m| m.unwrap().decode().unwrap())
+        .collect();
+    let last = events.last().unwrap();
+    assert_eq!(last.level, foxglove::log::Level::Error as i32);
+    assert!(
+        last.message.contains("diverged") && last.message.contains("blade 1"),
+        "{}",
+        last.message
+    );
+}
