@@ -270,7 +270,12 @@ impl Model {
             };
             each(
                 i,
-                r.loads_from(&rotor_input, s, periodic, slot(&mut telemetry, &mut scratch, i)),
+                r.loads_from(
+                    &rotor_input,
+                    s,
+                    periodic,
+                    slot(&mut telemetry, &mut scratch, i),
+                ),
             );
         }
         let airframe_input = ComponentInput {
@@ -328,7 +333,11 @@ impl Model {
     /// take (the periodic orbit a dynamic rotor starts on is the harmonic-balance solution
     /// at the trim, [`Model::states_on_orbit`]). Borrowed when no rotor flaps dynamically.
     pub fn with_quasi_static_flapping(&self) -> std::borrow::Cow<'_, Model> {
-        if self.rotors.iter().all(|r| r.flapping() == Flapping::QuasiStatic) {
+        if self
+            .rotors
+            .iter()
+            .all(|r| r.flapping() == Flapping::QuasiStatic)
+        {
             return std::borrow::Cow::Borrowed(self);
         }
         let mut model = self.clone();

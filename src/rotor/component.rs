@@ -508,8 +508,8 @@ impl RotorComponent {
             return;
         };
         let (inflow_rates, blade_rates) = derivative.split_at_mut(inflow_states.len());
-        let dynamic = (!blades.is_empty())
-            .then(|| self.evaluate_blades(input, blades, Some(blade_rates)));
+        let dynamic =
+            (!blades.is_empty()).then(|| self.evaluate_blades(input, blades, Some(blade_rates)));
         if let (InflowModel::PittPeters, [lambda0, lambda_sin, lambda_cos]) =
             (self.inflow, inflow_states)
         {
@@ -518,7 +518,8 @@ impl RotorComponent {
                 lambda_sin: *lambda_sin,
                 lambda_cos: *lambda_cos,
             };
-            let s = dynamic.unwrap_or_else(|| self.solve_with(input, InflowInput::Prescribed(state)));
+            let s =
+                dynamic.unwrap_or_else(|| self.solve_with(input, InflowInput::Prescribed(state)));
             let d = pitt_peters_derivative(
                 state,
                 s.forcing,

@@ -37,10 +37,10 @@ mod spec;
 mod track;
 
 pub use airfoil::{Airfoil, AirfoilTable, LinearAirfoil, SectionCoefficients};
+pub use blade::{Blade, BladeMassMoments, BladeTorsion, DEFAULT_TIP_LOSS_FACTOR};
 pub use blade_states::{
     DEFAULT_AZIMUTH_STEP_DEG, DIVERGED_FLAP_RAD, FLAP_STATES_PER_BLADE, Flapping,
 };
-pub use blade::{Blade, BladeMassMoments, BladeTorsion, DEFAULT_TIP_LOSS_FACTOR};
 pub use component::{ControlMixing, InflowModel, PITT_PETERS_STATES, RotorComponent, RotorRole};
 pub use data::{
     GroundEffect, HubLoads, MAX_DISTINCT_BLADES, MAX_FLAP_HARMONICS, Orientation, Quadrature,
@@ -51,7 +51,7 @@ pub use quadrature::{gauss_legendre, gauss_legendre_on};
 pub use solution::{BladeFlap, HubLoad, RotorSolution};
 pub use solver::{HubMotion, InflowInput, Rotor, RotorControls, SolveStart};
 pub use spec::{
-    AirfoilSpec, BladeSpec, FlappingKind, GroundEffectSpec, LOCK_NUMBER_REFERENCE_DENSITY_KG_M3, QuadratureSpec,
-    RotationalDamping, RotationalStiffness, RotorKind, RotorSpec, SolverSpec,
+    AirfoilSpec, BladeSpec, FlappingKind, GroundEffectSpec, LOCK_NUMBER_REFERENCE_DENSITY_KG_M3,
+    QuadratureSpec, RotationalDamping, RotationalStiffness, RotorKind, RotorSpec, SolverSpec,
 };
 pub use track::{CONTROL_STEP_RAD, ControlSensitivity, SolutionTrack};

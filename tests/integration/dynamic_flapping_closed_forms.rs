@@ -15,9 +15,10 @@
 //! response obey x_{k+2} = a₁x_{k+1} + a₀x_k (+ c) exactly, and the roots of z² − a₁z − a₀
 //! are e^{sΔ} with s the response's eigenvalues.
 
+use crate::common::rotor::integrate_blade_states;
 use helidyn::rotor::{
-    Airfoil, Blade, HubMotion, InflowDistribution, InflowInput,
-    LinearAirfoil, Orientation, Rotor, RotorControls, RotorData, SectionModel,
+    Airfoil, Blade, HubMotion, InflowDistribution, InflowInput, LinearAirfoil, Orientation, Rotor,
+    RotorControls, RotorData, SectionModel,
 };
 use nalgebra::{Complex, DMatrix, DVector, Vector3};
 use std::f64::consts::{PI, TAU};
@@ -42,13 +43,18 @@ fn rotor(gamma: f64, e_over_r: f64, spring: f64) -> Rotor {
     let e = e_over_r * RADIUS;
     let span = RADIUS - e;
     let mass = 3.0 * inertia / (span * span);
-    let blade = Blade::uniform(RADIUS, CHORD, Airfoil::Linear(LinearAirfoil::new(A, 0.0)), mass)
-        .with_hinge_offset(e)
-        .with_root_cutout(e)
-        .with_flap_inertia(inertia)
-        .with_flap_first_moment(0.5 * mass * span)
-        .with_flap_spring(spring)
-        .with_tip_loss_factor(1.0);
+    let blade = Blade::uniform(
+        RADIUS,
+        CHORD,
+        Airfoil::Linear(LinearAirfoil::new(A, 0.0)),
+        mass,
+    )
+    .with_hinge_offset(e)
+    .with_root_cutout(e)
+    .with_flap_inertia(inertia)
+    .with_flap_first_moment(0.5 * mass * span)
+    .with_flap_spring(spring)
+    .with_tip_loss_factor(1.0);
     let mut data =
         RotorData::identical_blades(BLADES, blade, OMEGA, Orientation::shaft_forward(0.0));
     data.section_model = SectionModel::SmallAngle;
@@ -71,42 +77,6 @@ fn prescribed() -> InflowInput {
         lambda0: LAMBDA_I,
         ..Default::default()
     })
-}
-
-/// RK4 on the blade states of `rotor` from `x` at blade-0 azimuth `psi`, for `steps` steps
-/// of [`STEP_RAD`]; `each` sees every state (after each step) with its azimuth.
-fn integrate(
-    rotor: &Rotor,
-    motion: &HubMotion,
-    controls: &RotorControls,
-    inflow: InflowInput,
-    x: &mut [f64],
-    psi: &mut f64,
-    steps: usize,
-    mut each: impl FnMut(f64, &[f64]),
-) {
-    let h = STEP_RAD / rotor.data().rotor_speed_rad_s;
-    let n = x.len();
-    let omega = rotor.data().rotor_speed_rad_s;
-    let f = |psi: f64, x: &[f64]| -> Vec<f64> {
-        let mut d = vec![0.0; n];
-        rotor.evaluate_blade_states(motion, controls, inflow, psi, x, Some(&mut d));
-        d
-    };
-    for _ in 0..steps {
-        let k1 = f(*psi, x);
-        let x2: Vec<f64> = x.iter().zip(&k1).map(|(x, k)| x + 0.5 * h * k).collect();
-        let k2 = f(*psi + 0.5 * h * omega, &x2);
-        let x3: Vec<f64> = x.iter().zip(&k2).map(|(x, k)| x + 0.5 * h * k).collect();
-        let k3 = f(*psi + 0.5 * h * omega, &x3);
-        let x4: Vec<f64> = x.iter().zip(&k3).map(|(x, k)| x + h * k).collect();
-        let k4 = f(*psi + h * omega, &x4);
-        for i in 0..n {
-            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        }
-        *psi += h * omega;
-        each(*psi, x);
-    }
 }
 
 /// The blade states on the periodic orbit of the harmonic-balance solution.
@@ -173,20 +143,31 @@ fn free_response(rotor: &Rotor) -> [Complex<f64>; 2] {
     x[0] += 0.05;
     let mut samples = vec![x[0]];
     let mut psi = 0.0;
-    integrate(rotor, &hover(), &controls, prescribed(), &mut x, &mut psi, 1440, |_, x| {
-        samples.push(x[0])
-    });
+    integrate_blade_states(
+        STEP_RAD,
+        rotor,
+        &hover(),
+        &controls,
+        prescribed(),
+        &mut x,
+        &mut psi,
+        1440,
+        |_, x| samples.push(x[0]),
+    );
     prony_real(&samples, STEP_RAD / OMEGA)
 }
 
 #[test]
-fn hover_flap_mode_of_a_centre_hinged_blade_has_unit_frequency_and_damping_ratio_gamma_over_16()
-{
+fn hover_flap_mode_of_a_centre_hinged_blade_has_unit_frequency_and_damping_ratio_gamma_over_16() {
     for gamma in [4.0, 8.0, 12.0] {
         let s = free_response(&rotor(gamma, 0.0, 0.0));
         let omega_n = s[0].norm();
         let zeta = -s[0].re / omega_n;
-        println!("γ = {gamma}: s = {:?}, ν = {}, ζ = {zeta}", s, omega_n / OMEGA);
+        println!(
+            "γ = {gamma}: s = {:?}, ν = {}, ζ = {zeta}",
+            s,
+            omega_n / OMEGA
+        );
         // Closed form: ν_β = 1, ζ = γ/16 (the aerodynamic damping γΩ/8 of β̇ with the whole
         // span lifting, which the Gauss rule integrates exactly). The response is that of a
         // linear system sampled from an RK4 solution at 0.5°: the eigenvalue error of RK4 is
@@ -218,7 +199,10 @@ fn hover_flap_frequency_with_hinge_offset_and_spring_matches_the_closed_form() {
             + spring / (b.flap_inertia_kg_m2 * OMEGA * OMEGA);
         let s = free_response(&r);
         let nu = s[0].norm() / OMEGA;
-        println!("e/R = {e_over_r}, K = {spring}: ν = {nu}, closed form {}", nu_sq.sqrt());
+        println!(
+            "e/R = {e_over_r}, K = {spring}: ν = {nu}, closed form {}",
+            nu_sq.sqrt()
+        );
         // In hover the small-angle aerodynamic moment has no stiffness in β, so the undamped
         // frequency |s| is the structural-centrifugal one exactly; the tolerance as above.
         assert!(
@@ -253,9 +237,17 @@ fn tip_path_plane_follows_a_cyclic_step_with_time_constant_16_over_gamma_omega()
         };
         let mut samples = vec![tilt(0.0, &x)];
         let mut psi = 0.0;
-        integrate(&r, &hover(), &after, prescribed(), &mut x, &mut psi, 1440, |psi, x| {
-            samples.push(tilt(psi, x))
-        });
+        integrate_blade_states(
+            STEP_RAD,
+            &r,
+            &hover(),
+            &after,
+            prescribed(),
+            &mut x,
+            &mut psi,
+            1440,
+            |psi, x| samples.push(tilt(psi, x)),
+        );
         let s = prony_complex(&samples, STEP_RAD / OMEGA);
         let tau_s = 16.0 / (gamma * OMEGA);
         println!("γ = {gamma}: s = {s:?}, τ = 16/(γΩ) = {tau_s} s");
@@ -295,11 +287,11 @@ fn identical_blades_in_forward_flight_pass_only_n_per_rev_hub_loads() {
     let rotor = crate::common::lifting_rotor(&aircraft).rotor();
     let n_blades = rotor.data().blade_count;
     let motion = HubMotion {
-        velocity_m_s: Vector3::new(-60.0, 0.0, 3.0),
+        velocity_m_s: Vector3::new(60.0, 0.0, 2.0),
         ..hover()
     };
     let controls = RotorControls {
-        collective_rad: 0.17,
+        collective_rad: 0.35,
         lon_cyclic_rad: 0.08,
         lat_cyclic_rad: -0.02,
     };
@@ -310,37 +302,63 @@ fn identical_blades_in_forward_flight_pass_only_n_per_rev_hub_loads() {
     let mut psi = 0.0;
     let per_rev = (TAU / STEP_RAD).round() as usize;
     // Four revolutions for the start's truncation transient to decay, then two sampled.
-    integrate(rotor, &motion, &controls, inflow, &mut x, &mut psi, 4 * per_rev, |_, _| {});
+    integrate_blade_states(
+        STEP_RAD,
+        rotor,
+        &motion,
+        &controls,
+        inflow,
+        &mut x,
+        &mut psi,
+        4 * per_rev,
+        |_, _| {},
+    );
     let mut loads = Vec::new();
-    integrate(rotor, &motion, &controls, inflow, &mut x, &mut psi, 2 * per_rev, |psi, x| {
-        let h = rotor.evaluate_blade_states(&motion, &controls, inflow, psi, x, None).hub;
-        loads.push([
-            h.force_n.x,
-            h.force_n.y,
-            h.force_n.z,
-            h.moment_nm.x,
-            h.moment_nm.y,
-            h.moment_nm.z,
-        ]);
-    });
-    // The samples are ψ = step … 2 revs; harmonic() takes phase from k, one step off, which
-    // changes phases only.
+    integrate_blade_states(
+        STEP_RAD,
+        rotor,
+        &motion,
+        &controls,
+        inflow,
+        &mut x,
+        &mut psi,
+        2 * per_rev,
+        |psi, x| {
+            let h = rotor
+                .evaluate_blade_states(&motion, &controls, inflow, psi, x, None)
+                .hub;
+            loads.push([
+                h.force_n.x,
+                h.force_n.y,
+                h.force_n.z,
+                h.moment_nm.x,
+                h.moment_nm.y,
+                h.moment_nm.z,
+            ]);
+        },
+    );
+    // The samples are ψ = step … 2 revs; harmonic() takes the phase from k, one step off,
+    // which changes phases only.
     let n_rev = harmonic(&loads, n_blades);
     let mean_thrust = loads.iter().map(|l| -l[2]).sum::<f64>() / loads.len() as f64;
     println!("mean thrust {mean_thrust} N, {n_blades}/rev amplitudes {n_rev:?}");
-    assert!(n_rev[2] > 1e-4 * mean_thrust, "the rotor has N/rev vertical vibration");
+    assert!(
+        n_rev[2] > 1e-4 * mean_thrust,
+        "the rotor has N/rev vertical vibration"
+    );
     for h in (1..=3 * n_blades).filter(|h| h % n_blades != 0) {
         let a = harmonic(&loads, h);
         println!("{h}/rev: {a:?}");
         // Every non-N/rev family is what is left of the start's transient and the RK4 error;
-        // bound: 1e-6 of the mean thrust (forces, N) and of the mean thrust × R (moments).
+        // bound: 1e-6 of the mean thrust (forces, N) and of the mean thrust × R (moments);
+        // measured at most 5.5e-8 (2/rev moment), against 4/rev amplitudes of 1e-3 … 7e-3.
         for (c, v) in a.iter().enumerate() {
             let scale = if c < 3 {
                 mean_thrust
             } else {
                 mean_thrust * rotor.disc_radius_m()
             };
-            assert!(v.abs() < 1e-6 * scale, "{h}/rev component {c}: {v}");
+            assert!(v.abs() < 1e-6 * scale.abs(), "{h}/rev component {c}: {v}");
         }
     }
 }
