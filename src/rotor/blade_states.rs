@@ -52,20 +52,16 @@ pub const DEFAULT_AZIMUTH_STEP_DEG: f64 = 5.0;
 pub const DIVERGED_FLAP_RAD: f64 = FRAC_PI_2;
 
 /// How a rotor's flapping is found.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Flapping {
     /// The periodic response at every evaluation, by harmonic balance ([`Rotor::solve`]).
+    #[default]
     QuasiStatic,
     /// Each blade's flap angle and rate integrated in time (module doc), in steps of at most
     /// `azimuth_step_rad` of rotor azimuth.
     Dynamic { azimuth_step_rad: f64 },
 }
 
-impl Default for Flapping {
-    fn default() -> Self {
-        Flapping::QuasiStatic
-    }
-}
 
 /// Largest momentum inflow-ratio correction in one Newton step, and the iteration's limit.
 const MAX_INFLOW_STEP: f64 = 0.05;
