@@ -62,7 +62,6 @@ pub enum Flapping {
     Dynamic { azimuth_step_rad: f64 },
 }
 
-
 /// Largest momentum inflow-ratio correction in one Newton step, and the iteration's limit.
 const MAX_INFLOW_STEP: f64 = 0.05;
 const MAX_INFLOW_ITERATIONS: usize = 30;
