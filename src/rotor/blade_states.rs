@@ -37,9 +37,9 @@
 
 use super::data::{MAX_DISTINCT_BLADES, SectionModel};
 use super::element::{Conditions, Flap, LANES, SpanSums, Winds, hub_load, integrate_span};
-use super::inflow::{InflowForcing, momentum_residual, momentum_residual_slope};
+use super::inflow::{momentum_residual, momentum_residual_slope};
 use super::solution::{BladeFlap, HubLoad, RotorSolution};
-use super::solver::{Flow, HubMotion, InflowInput, Rotor, RotorControls};
+use super::solver::{Flow, HubMotion, InflowInput, Rotor, RotorControls, RotorSums};
 use std::f64::consts::{FRAC_PI_2, TAU};
 
 /// States per blade: flap angle β (rad) and flap rate β̇ (rad/s).
@@ -296,54 +296,20 @@ impl Rotor {
         blade0_azimuth_rad: f64,
         lambda_i: f64,
     ) -> RotorSolution {
-        let hub = self.physical_load(p.hub);
-        let torque_nm = if self.is_mirrored() {
-            -hub.moment_nm.z
-        } else {
-            hub.moment_nm.z
-        };
-        let tip_speed = flow.tip_speed_m_s;
-        let moment_scale = flow.thrust_scale_n * self.disc_radius_m();
-        let forcing = InflowForcing {
-            thrust: p.thrust_n / flow.thrust_scale_n,
-            lift_moment_sin: p.lift_moment_sin_nm / moment_scale,
-            lift_moment_cos: p.lift_moment_cos_nm / moment_scale,
-        };
-        let inflow = super::inflow::InflowDistribution {
-            lambda0: cond.inflow_m_s[0] / tip_speed,
-            lambda_sin: cond.inflow_m_s[1] / tip_speed,
-            lambda_cos: cond.inflow_m_s[2] / tip_speed,
+        let sums = RotorSums {
+            thrust_n: p.thrust_n,
+            lift_moment_sin_nm: p.lift_moment_sin_nm,
+            lift_moment_cos_nm: p.lift_moment_cos_nm,
+            hub: p.hub,
         };
         let multiblade = self.multiblade_flap(states, blade0_azimuth_rad);
-        let (_, distinct_blades) = self.distinct_index(0);
-        RotorSolution {
-            hub,
-            thrust_n: -hub.force_n.z,
-            h_force_n: -hub.force_n.x,
-            y_force_n: hub.force_n.y,
-            torque_nm,
-            power_w: torque_nm * self.data().rotor_speed_rad_s,
-            hub_roll_moment_nm: hub.moment_nm.x,
-            hub_pitch_moment_nm: hub.moment_nm.y,
-            inflow,
-            induced_velocity_m_s: cond.inflow_m_s[0],
-            inflow_ratio: flow.lambda_climb - inflow.lambda0,
-            advance_ratio: flow.mu,
-            climb_inflow_ratio: flow.lambda_climb,
-            disc_angle_of_attack_rad: flow.disc_angle_of_attack_rad,
-            tip_speed_m_s: tip_speed,
-            forcing,
-            thrust_coefficient: forcing.thrust,
-            iterations: 0,
-            sweeps: 0,
-            jacobian_sweeps: 0,
-            converged: true,
-            fell_back: false,
-            flaps: [multiblade; MAX_DISTINCT_BLADES],
+        self.solution_of(
+            flow,
+            cond,
+            &sums,
+            [multiblade; MAX_DISTINCT_BLADES],
             lambda_i,
-            distinct_blades,
-            conditions: *cond,
-        }
+        )
     }
 
     /// The multiblade coordinates of the blades (doc of [`Rotor::evaluate_blade_states`]).

@@ -40,6 +40,7 @@ mod sweep;
 use assemble::Cost;
 pub(crate) use conditions::Flow;
 use newton::Jacobian;
+pub(crate) use newton::RotorSums;
 
 use super::blade::Blade;
 use super::data::{HubLoads, Orientation, Rotation, RotorData};
@@ -457,14 +458,6 @@ impl Rotor {
     /// inflow ratio `lambda_i`.
     pub(crate) fn induced_velocity_of(&self, flow: &Flow, lambda_i: f64) -> ([f64; 3], f64) {
         self.inflow_at(flow, lambda_i)
-    }
-    /// A computational-frame load in the physical rotor frame.
-    pub(crate) fn physical_load(&self, load: HubLoad) -> HubLoad {
-        self.mirror_load(load)
-    }
-    /// True for a clockwise rotor (solved mirrored).
-    pub(crate) fn is_mirrored(&self) -> bool {
-        self.mirrored()
     }
 }
 

@@ -59,14 +59,7 @@ fn harmonics(r: &Rotor, s: &RotorSolution, n: usize) -> [(f64, f64); 6] {
     for i in 0..points {
         let psi = TAU * i as f64 / points as f64;
         let h: HubLoad = r.hub_load_at(s, psi);
-        let v = [
-            h.force_n.x,
-            h.force_n.y,
-            h.force_n.z,
-            h.moment_nm.x,
-            h.moment_nm.y,
-            h.moment_nm.z,
-        ];
+        let v = crate::common::rotor::load_components(&h);
         let (sn, c) = (n as f64 * psi).sin_cos();
         for (o, x) in out.iter_mut().zip(v) {
             o.0 += 2.0 / points as f64 * x * c;

@@ -15,7 +15,7 @@
 //! response obey x_{k+2} = a₁x_{k+1} + a₀x_k (+ c) exactly, and the roots of z² − a₁z − a₀
 //! are e^{sΔ} with s the response's eigenvalues.
 
-use crate::common::rotor::integrate_blade_states;
+use crate::common::rotor::{HeldHub, load_components};
 use helidyn::rotor::{
     Airfoil, Blade, HubMotion, InflowDistribution, InflowInput, LinearAirfoil, Orientation, Rotor,
     RotorControls, RotorData, SectionModel,
@@ -77,6 +77,22 @@ fn prescribed() -> InflowInput {
         lambda0: LAMBDA_I,
         ..Default::default()
     })
+}
+
+/// The rotor on a held hub, integrated at [`STEP_RAD`].
+fn held(
+    rotor: &Rotor,
+    motion: HubMotion,
+    controls: RotorControls,
+    inflow: InflowInput,
+) -> HeldHub<'_> {
+    HeldHub {
+        rotor,
+        motion,
+        controls,
+        inflow,
+        step_rad: STEP_RAD,
+    }
 }
 
 /// The blade states on the periodic orbit of the harmonic-balance solution.
@@ -143,17 +159,8 @@ fn free_response(rotor: &Rotor) -> [Complex<f64>; 2] {
     x[0] += 0.05;
     let mut samples = vec![x[0]];
     let mut psi = 0.0;
-    integrate_blade_states(
-        STEP_RAD,
-        rotor,
-        &hover(),
-        &controls,
-        prescribed(),
-        &mut x,
-        &mut psi,
-        1440,
-        |_, x| samples.push(x[0]),
-    );
+    held(rotor, hover(), controls, prescribed())
+        .integrate(&mut x, &mut psi, 1440, |_, x| samples.push(x[0]));
     prony_real(&samples, STEP_RAD / OMEGA)
 }
 
@@ -230,24 +237,14 @@ fn tip_path_plane_follows_a_cyclic_step_with_time_constant_16_over_gamma_omega()
         let target = r.solve(&hover(), &after, prescribed());
         let target_flap = r.blade_flap(&target, 0).unwrap();
         let (a1_end, b1_end) = (target_flap.a1_rad(), target_flap.b1_rad());
+        let hub = held(&r, hover(), after, prescribed());
         let tilt = |psi: f64, x: &[f64]| -> Complex<f64> {
-            let s = r.evaluate_blade_states(&hover(), &after, prescribed(), psi, x, None);
-            let f = r.blade_flap(&s, 0).unwrap();
+            let f = r.blade_flap(&hub.at(psi, x), 0).unwrap();
             Complex::new(f.a1_rad() - a1_end, f.b1_rad() - b1_end)
         };
         let mut samples = vec![tilt(0.0, &x)];
         let mut psi = 0.0;
-        integrate_blade_states(
-            STEP_RAD,
-            &r,
-            &hover(),
-            &after,
-            prescribed(),
-            &mut x,
-            &mut psi,
-            1440,
-            |psi, x| samples.push(tilt(psi, x)),
-        );
+        hub.integrate(&mut x, &mut psi, 1440, |psi, x| samples.push(tilt(psi, x)));
         let s = prony_complex(&samples, STEP_RAD / OMEGA);
         let tau_s = 16.0 / (gamma * OMEGA);
         println!("γ = {gamma}: s = {s:?}, τ = 16/(γΩ) = {tau_s} s");
@@ -302,41 +299,12 @@ fn identical_blades_in_forward_flight_pass_only_n_per_rev_hub_loads() {
     let mut psi = 0.0;
     let per_rev = (TAU / STEP_RAD).round() as usize;
     // Four revolutions for the start's truncation transient to decay, then two sampled.
-    integrate_blade_states(
-        STEP_RAD,
-        rotor,
-        &motion,
-        &controls,
-        inflow,
-        &mut x,
-        &mut psi,
-        4 * per_rev,
-        |_, _| {},
-    );
+    let hub = held(rotor, motion, controls, inflow);
+    hub.integrate(&mut x, &mut psi, 4 * per_rev, |_, _| {});
     let mut loads = Vec::new();
-    integrate_blade_states(
-        STEP_RAD,
-        rotor,
-        &motion,
-        &controls,
-        inflow,
-        &mut x,
-        &mut psi,
-        2 * per_rev,
-        |psi, x| {
-            let h = rotor
-                .evaluate_blade_states(&motion, &controls, inflow, psi, x, None)
-                .hub;
-            loads.push([
-                h.force_n.x,
-                h.force_n.y,
-                h.force_n.z,
-                h.moment_nm.x,
-                h.moment_nm.y,
-                h.moment_nm.z,
-            ]);
-        },
-    );
+    hub.integrate(&mut x, &mut psi, 2 * per_rev, |psi, x| {
+        loads.push(load_components(&hub.at(psi, x).hub))
+    });
     // The samples are ψ = step … 2 revs; harmonic() takes the phase from k, one step off,
     // which changes phases only.
     let n_rev = harmonic(&loads, n_blades);

@@ -447,26 +447,22 @@ fn orbit_at_trim(s: &Scenario, inflow_prescribed: bool) -> [f64; 3] {
     );
     let mut x = vec![0.0; rotor.blade_state_count()];
     rotor.blade_states_on_orbit(&coarse, 0.0, &mut x);
-    let step = 1f64.to_radians();
     let mut psi = 0.0;
     let mut worst = [0.0f64; 3];
-    crate::common::rotor::integrate_blade_states(
-        step,
+    let hub = crate::common::rotor::HeldHub {
         rotor,
-        &motion,
-        &controls,
+        motion,
+        controls,
         inflow,
-        &mut x,
-        &mut psi,
-        5 * 360,
-        |psi, x| {
-            if psi > 4.0 * std::f64::consts::TAU {
-                let (d, k6, k) = (x[0], ff.angle_at(psi).0, fc.angle_at(psi).0);
-                worst[0] = worst[0].max((d - k6).abs());
-                worst[1] = worst[1].max((k6 - k).abs());
-                worst[2] = worst[2].max((d - k).abs());
-            }
-        },
-    );
+        step_rad: 1f64.to_radians(),
+    };
+    hub.integrate(&mut x, &mut psi, 5 * 360, |psi, x| {
+        if psi > 4.0 * std::f64::consts::TAU {
+            let (d, k6, k) = (x[0], ff.angle_at(psi).0, fc.angle_at(psi).0);
+            worst[0] = worst[0].max((d - k6).abs());
+            worst[1] = worst[1].max((k6 - k).abs());
+            worst[2] = worst[2].max((d - k).abs());
+        }
+    });
     worst
 }

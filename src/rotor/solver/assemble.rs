@@ -1,10 +1,13 @@
 //! The warm start from a hint, and the solution a Newton run leaves.
 
 use super::conditions::{Flow, distribution};
-use super::newton::{Iterate, Run};
+use super::newton::{Iterate, RotorSums, Run};
 use super::{InflowInput, Rotor};
+use crate::rotor::data::MAX_DISTINCT_BLADES;
+use crate::rotor::element::Conditions;
 use crate::rotor::inflow::InflowForcing;
 use crate::rotor::linalg::Square;
+use crate::rotor::solution::BladeFlap;
 use crate::rotor::solution::RotorSolution;
 use nalgebra::Const;
 
@@ -64,7 +67,27 @@ impl Rotor {
     where
         Const<N>: Square,
     {
-        let (cond, sums) = (&run.cond, &run.sums);
+        let mut solution =
+            self.solution_of(flow, &run.cond, &run.sums, run.x.flaps, run.x.lambda_i);
+        solution.iterations = cost.iterations;
+        solution.sweeps = cost.sweeps;
+        solution.jacobian_sweeps = cost.jacobian_sweeps;
+        solution.converged = run.converged;
+        solution.fell_back = cost.fell_back;
+        solution
+    }
+
+    /// The solution of rotor loads `sums` (computational frame) at `cond`, with flapping
+    /// `flaps` and momentum inflow ratio `lambda_i`, at no cost and converged: the harmonic
+    /// balance's ([`Rotor::assemble`]) and the time-domain blade states' (`blade_states`).
+    pub(crate) fn solution_of(
+        &self,
+        flow: &Flow,
+        cond: &Conditions,
+        sums: &RotorSums,
+        flaps: [BladeFlap; MAX_DISTINCT_BLADES],
+        lambda_i: f64,
+    ) -> RotorSolution {
         let tip_speed = flow.tip_speed_m_s;
         let hub = self.mirror_load(sums.hub);
         let torque = if self.mirrored() {
@@ -97,13 +120,13 @@ impl Rotor {
             tip_speed_m_s: tip_speed,
             forcing,
             thrust_coefficient: forcing.thrust,
-            iterations: cost.iterations,
-            sweeps: cost.sweeps,
-            jacobian_sweeps: cost.jacobian_sweeps,
-            converged: run.converged,
-            fell_back: cost.fell_back,
-            flaps: run.x.flaps,
-            lambda_i: run.x.lambda_i,
+            iterations: 0,
+            sweeps: 0,
+            jacobian_sweeps: 0,
+            converged: true,
+            fell_back: false,
+            flaps,
+            lambda_i,
             distinct_blades: self.distinct.len(),
             conditions: *cond,
         }

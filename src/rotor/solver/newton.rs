@@ -48,11 +48,11 @@ pub(super) enum Jacobian {
 /// One iterate's blade sweeps summed over the rotor (each distinct blade times its
 /// multiplicity): thrust, lift moments and the mean hub load, computational frame.
 #[derive(Debug, Clone, Copy, Default)]
-pub(super) struct RotorSums {
-    pub(super) thrust_n: f64,
-    pub(super) lift_moment_sin_nm: f64,
-    pub(super) lift_moment_cos_nm: f64,
-    pub(super) hub: HubLoad,
+pub(crate) struct RotorSums {
+    pub(crate) thrust_n: f64,
+    pub(crate) lift_moment_sin_nm: f64,
+    pub(crate) lift_moment_cos_nm: f64,
+    pub(crate) hub: HubLoad,
 }
 
 impl RotorSums {
