@@ -40,9 +40,10 @@ const AIRCRAFT: [&str; 5] = [
     "bo105.toml",
     "rigid-body.toml",
 ];
-const SWEEPS: [&str; 2] = [
+const SWEEPS: [&str; 3] = [
     "scenarios/sweeps/uh60a-tip-loss.toml",
     "scenarios/sweeps/uh60a-tip-loss-rtvib.toml",
+    "scenarios/sweeps/uh60a-tip-loss-flapping.toml",
 ];
 
 /// Cases per property: `HELIDYN_FUZZ_CASES`, else `default`.
