@@ -3,18 +3,11 @@
 //! quasi-static (harmonic-balance) run with the same instantaneous hub loads, and the
 //! divergence stop that names the blade.
 
+use crate::common::with_main_rotor_keys;
 use helidyn::aircraft::Model;
 use helidyn::log::proto::foxglove;
 use helidyn::scenario::Scenario;
 use std::path::Path;
-
-/// `file`'s text with `keys` added to its main rotor's table (after its `type` line).
-fn with_main_rotor_keys(file: &str, keys: &str) -> String {
-    let text = std::fs::read_to_string(crate::common::aircraft_path(file)).unwrap();
-    let marker = "type = \"main_rotor\"\n";
-    assert!(text.contains(marker), "{file} has a main rotor");
-    text.replacen(marker, &format!("{marker}{keys}\n"), 1)
-}
 
 fn load_error(text: String) -> String {
     match Model::from_text(Path::new("edited.toml"), text) {

@@ -23,6 +23,7 @@ mod damage_forcing;
 mod damage_tip_loss;
 mod damage_vibration;
 mod dynamic_flapping_closed_forms;
+mod dynamic_flapping_damage;
 mod dynamic_flapping_runs;
 mod dynamic_inflow;
 mod dynamics;

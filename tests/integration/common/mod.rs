@@ -42,6 +42,15 @@ pub fn lifting_rotor(model: &Model) -> &RotorComponent {
     rotor
 }
 
+/// The text of the shipped aircraft `file` with `keys` added to its main rotor's table (after
+/// its `type` line): `flapping = "dynamic"`, say.
+pub fn with_main_rotor_keys(file: &str, keys: &str) -> String {
+    let text = std::fs::read_to_string(aircraft_path(file)).unwrap();
+    let marker = "type = \"main_rotor\"\n";
+    assert!(text.contains(marker), "{file} has a main rotor");
+    text.replacen(marker, &format!("{marker}{keys}\n"), 1)
+}
+
 /// Where `scenario` starts (its trim found, for a trimmed start; a failure is the test's).
 pub fn start_of(scenario: &Scenario) -> StartPoint {
     scenario.start().unwrap_or_else(|e| panic!("{e}"))
