@@ -52,6 +52,7 @@ pub use solution::{BladeFlap, HubLoad, RotorSolution};
 pub use solver::{HubMotion, InflowInput, Rotor, RotorControls, SolveStart};
 pub use spec::{
     AirfoilSpec, BladeSpec, FlappingKind, GroundEffectSpec, LOCK_NUMBER_REFERENCE_DENSITY_KG_M3,
-    QuadratureSpec, RotationalDamping, RotationalStiffness, RotorKind, RotorSpec, SolverSpec,
+    MAX_PRESET_BREAKPOINTS, MixingSpec, PresetSpec, QuadratureSpec, RotationalDamping,
+    RotationalStiffness, RotorKind, RotorSpec, SolverSpec,
 };
 pub use track::{CONTROL_STEP_RAD, ControlSensitivity, SolutionTrack};

@@ -423,7 +423,7 @@ fn orbit_at_trim(s: &Scenario, inflow_prescribed: bool) -> [f64; 3] {
     let component = &s.model.rotors[0];
     let rotor = component.rotor();
     let motion = rotor.hub_motion(&input);
-    let controls = component.controls(input.controls);
+    let controls = component.controls(&input);
     let coarse = rotor.solve(&motion, &controls, InflowInput::Momentum);
     let inflow = if inflow_prescribed {
         InflowInput::Prescribed(coarse.inflow)
