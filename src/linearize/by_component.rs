@@ -158,6 +158,9 @@ pub fn derivatives_by_component(
     model: &Model,
     lin: &Linearization,
 ) -> Result<ComponentDerivatives, LinearizeError> {
+    // As `linearize` takes it: with quasi-static flapping.
+    let quasi_static = model.with_quasi_static_flapping();
+    let model = &*quasi_static;
     let f = StateEquation {
         model,
         trim: &lin.trim,

@@ -149,6 +149,9 @@ pub fn no_feathering_flapping(
 
 impl TrimReport {
     pub fn new(model: &Model, point: &TrimPoint, gravity_m_s2: f64) -> Self {
+        // The trim is the quasi-static model's (dynamic flapping trims on its periodic orbit).
+        let quasi_static = model.with_quasi_static_flapping();
+        let model = &*quasi_static;
         let mut slots: Vec<Vec<f64>> = vec![Vec::new(); model.part_count()];
         let input = ComponentInput::still_air(
             &point.state,

@@ -459,3 +459,44 @@ fn orbit_at_trim(s: &Scenario, inflow_prescribed: bool) -> [f64; 3] {
     });
     worst
 }
+
+#[test]
+fn trim_and_linearize_of_a_dynamic_rotor_are_those_of_its_quasi_static_periodic_orbit() {
+    // `helidyn trim` and `linearize --by-component` take the rotor with quasi-static
+    // flapping (the orbit a dynamic run starts on): the same output, with Pitt-Peters states
+    // in the state vector beside the blade states the model carries in a run.
+    let dir = tempfile::tempdir().unwrap();
+    let keys = |dynamic: bool| {
+        let flapping = if dynamic {
+            "flapping = \"dynamic\"\n"
+        } else {
+            ""
+        };
+        format!("{flapping}inflow = \"pitt_peters\"")
+    };
+    for dynamic in [false, true] {
+        std::fs::write(
+            dir.path().join(format!("bo105-{dynamic}.toml")),
+            with_main_rotor_keys("bo105.toml", &keys(dynamic)),
+        )
+        .unwrap();
+    }
+    let output = |command: &[&str], dynamic: bool| {
+        let file = format!("bo105-{dynamic}.toml");
+        let args = [&command[..1], &[file.as_str()], &command[1..]].concat();
+        let (code, stdout, stderr) = crate::common::cli::helidyn(dir.path(), &args);
+        assert_eq!(code, 0, "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        stdout
+    };
+    for command in [
+        &["trim", "--speed", "80kt", "--json"][..],
+        &["linearize", "--speed", "80kt", "--by-component", "--json"][..],
+    ] {
+        assert_eq!(
+            output(command, false),
+            output(command, true),
+            "{command:?}: the dynamic rotor's output differs"
+        );
+    }
+}
