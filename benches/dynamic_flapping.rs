@@ -49,22 +49,19 @@ fn undamaged(text: String) -> String {
     format!("{}{}", &text[..at], &text[log..])
 }
 
-fn no_sink() -> impl FnMut(&StepRecord) -> Result<(), RunError> {
-    |r: &StepRecord| {
+/// `STEPS` steps of `sim`, or the whole run of `s` from `start` when `sim` is `None`, each
+/// record handed to a sink that only reads its time.
+fn fly(sim: Option<&mut Simulation>, s: &Scenario, start: &StartPoint) {
+    let mut sink = |r: &StepRecord| -> Result<(), RunError> {
         black_box(r.time_s);
         Ok(())
+    };
+    match sim {
+        Some(sim) => (0..STEPS).for_each(|_| sim.step(false, &mut sink).unwrap()),
+        None => {
+            helidyn::sim::run(s, start, &mut sink, &mut |_| {}).unwrap();
+        }
     }
-}
-
-fn steps(sim: &mut Simulation) {
-    let mut sink = no_sink();
-    for _ in 0..STEPS {
-        sim.step(false, &mut sink).unwrap();
-    }
-}
-
-fn run(s: &Scenario, start: &StartPoint) {
-    helidyn::sim::run(s, start, &mut no_sink(), &mut |_| {}).unwrap();
 }
 
 /// Wall time of `f`, s.
@@ -86,10 +83,11 @@ fn bench(c: &mut Criterion) {
     for _ in 0..3 {
         for (i, s) in [&step_quasi, &step_dynamic].into_iter().enumerate() {
             let mut sim = Simulation::new(s, &step_starts[i]).unwrap();
-            step_best[i] = step_best[i].min(time(|| steps(&mut sim)) / STEPS as f64);
+            step_best[i] =
+                step_best[i].min(time(|| fly(Some(&mut sim), s, &step_starts[i])) / STEPS as f64);
         }
         for (i, s) in [&run_quasi, &run_dynamic].into_iter().enumerate() {
-            run_best[i] = run_best[i].min(time(|| run(s, &run_starts[i])));
+            run_best[i] = run_best[i].min(time(|| fly(None, s, &run_starts[i])));
         }
     }
     eprintln!(
@@ -117,7 +115,7 @@ fn bench(c: &mut Criterion) {
         group.bench_function(label, |b| {
             b.iter_batched_ref(
                 || Simulation::new(s, start).unwrap(),
-                steps,
+                |sim| fly(Some(sim), s, start),
                 BatchSize::LargeInput,
             )
         });
