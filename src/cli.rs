@@ -829,6 +829,25 @@ fn sweep(args: SweepArgs) -> Result<(), CliError> {
             reason: "is a file, not a folder".into(),
         });
     }
+    // The case logs go into the folder under names of their own; an input kept there could
+    // be one of them, so none may be.
+    if let Some(dir) = &log_dir
+        && let Some(input) = inputs.iter().find(|input| {
+            input
+                .parent()
+                .is_some_and(|p| same_file::is_same_file(p, dir).unwrap_or(false))
+        })
+    {
+        return Err(CliError::OutputPath {
+            option: "--logs",
+            path: dir.clone(),
+            reason: format!(
+                "holds the input {}: the case logs written there could replace it; move the \
+                 input or give another -o",
+                input.display()
+            ),
+        });
+    }
     let options = SweepOptions {
         output: output.clone(),
         restart: args.restart,

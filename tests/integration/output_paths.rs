@@ -217,3 +217,23 @@ fn sweep_and_merge_refuse_their_inputs_as_outputs() {
     assert_eq!(code, 0, "{stderr}");
     assert!(stdout.contains("3 cases"), "{stdout}");
 }
+
+#[test]
+fn sweep_logs_refuse_a_folder_that_holds_an_input() {
+    // `-o out.csv --logs` writes the case logs into `out-logs/`: a sweep file kept there
+    // could be replaced by one of them, so the sweep is refused before any case runs.
+    let study = Study::new();
+    std::fs::create_dir(study.path("out-logs")).unwrap();
+    study.write(
+        "out-logs/sweep.toml",
+        &crate::common::study::SWEEP.replace("\"scenario.toml\"", "\"../scenario.toml\""),
+    );
+    refused(
+        &study,
+        &["sweep", "out-logs/sweep.toml", "-o", "out.csv", "--logs"],
+        "out-logs",
+        "holds the input",
+        &["out-logs/sweep.toml", "scenario.toml", "aircraft.toml"],
+    );
+    assert!(!study.path("out.csv").exists());
+}
