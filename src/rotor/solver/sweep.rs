@@ -15,10 +15,10 @@ use super::{DistinctBlade, Rotor};
 use crate::rotor::data::{SectionModel, TorsionDynamics};
 use crate::rotor::element::{Conditions, Flap, LANES, SpanSums, Winds, hub_load, integrate_span};
 use crate::rotor::solution::{BladeFlap, HubLoad, MAX_FLAP_COEFFICIENTS};
+use nalgebra::{SMatrix, SVector};
 
 /// Harmonics m = 0 … 2K of the projections (module doc).
 const MAX_PRODUCT_HARMONICS: usize = MAX_FLAP_COEFFICIENTS;
-use nalgebra::{SMatrix, SVector};
 
 /// The pass's results for a blade of `N` unknowns: the flap coefficients c₀ … c_{nc−1}, then,
 /// for a blade elastic in torsion, the torsion coefficients (the same layout) at nc … 2nc − 1.
@@ -50,9 +50,10 @@ pub(super) struct Need {
     pub(super) loads: bool,
 }
 
-/// The pointwise derivatives whose projections make the Jacobian: of the flap residual with
-/// respect to β and dβ/dψ, and, for a blade elastic in torsion, of −M_ea with respect to β,
-/// dβ/dψ and θ_e, and of the flap residual with respect to θ_e.
+/// How many pointwise derivatives' projections make the Jacobian: of the flap residual with
+/// respect to β and dβ/dψ (a blade rigid in torsion), and besides, for a blade elastic in
+/// torsion, of −M_ea with respect to β, dβ/dψ and θ_e, and of the flap residual with respect
+/// to θ_e.
 const FLAP_DERIVATIVES: usize = 2;
 const ALL_DERIVATIVES: usize = 6;
 
