@@ -53,23 +53,16 @@ fn tail_rotor() -> Rotor {
     let chord = 0.1875 * std::f64::consts::PI * radius / 4.0;
     let inertia = 1.225 * 5.73 * chord * radius.powi(4) / 3.3783;
     let mass = 3.0 * inertia / radius.powi(2);
-    let blade = Blade {
-        tip_radius_m: radius,
-        root_cutout_m: 0.2 * radius,
-        chord_m: chord,
-        twist_rate_rad_per_m: -0.3142 / radius,
-        airfoil: Airfoil::Linear(LinearAirfoil::new(5.73, 0.01)),
-        hinge_offset_m: 0.0,
-        flap_spring_nm_per_rad: 0.0,
-        flap_damping_nm_s_per_rad: 0.0,
-        mass_kg: mass,
-        flap_first_moment_kg_m: mass * radius / 2.0,
-        flap_inertia_kg_m2: inertia,
-        tip_loss_factor: 0.97,
-        precone_rad: 0.0,
-        pitch_offset_rad: 0.0,
-        torsion: None,
-    };
+    let blade = Blade::uniform(
+        radius,
+        chord,
+        Airfoil::Linear(LinearAirfoil::new(5.73, 0.01)),
+        mass,
+    )
+    .with_root_cutout(0.2 * radius)
+    .with_twist_rate(-0.3142 / radius)
+    .with_flap_inertia(inertia)
+    .with_tip_loss_factor(0.97);
     let mut data = RotorData::identical_blades(
         4,
         blade,

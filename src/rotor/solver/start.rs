@@ -187,23 +187,14 @@ mod start_tests {
             (1.225, 8.0, 0.5, 5.73, 8.0, 30.0);
         let inertia = rho * a * chord * radius.powi(4) / gamma;
         let mass = 3.0 * inertia / radius.powi(2);
-        let blade = Blade {
-            tip_radius_m: radius,
-            root_cutout_m: 0.0,
-            chord_m: chord,
-            twist_rate_rad_per_m: 0.0,
-            airfoil: Airfoil::Linear(LinearAirfoil::new(a, 0.01)),
-            hinge_offset_m: 0.0,
-            flap_spring_nm_per_rad: 0.0,
-            flap_damping_nm_s_per_rad: 0.0,
-            mass_kg: mass,
-            flap_first_moment_kg_m: mass * radius / 2.0,
-            flap_inertia_kg_m2: inertia,
-            tip_loss_factor: 1.0,
-            precone_rad: 0.0,
-            pitch_offset_rad: 0.0,
-            torsion: None,
-        };
+        let blade = Blade::uniform(
+            radius,
+            chord,
+            Airfoil::Linear(LinearAirfoil::new(a, 0.01)),
+            mass,
+        )
+        .with_flap_inertia(inertia)
+        .with_tip_loss_factor(1.0);
         let (p, q) = (0.3, -0.2);
         let [cos_rad, sin_rad] = rate_flapping(&blade, rho, omega, &Vector3::new(p, q, 0.0));
         let (a1, b1) = (-cos_rad, -sin_rad);
